@@ -17,6 +17,8 @@ PACKAGES=(
   pybind11-dev python3-dev
   # interop and test tools
   tshark python3-scapy python3-protobuf python3-numpy python3-matplotlib python3-pytest
+  # live view (web/): front-end build and the browser end-to-end test
+  nodejs npm chromium
 )
 
 missing=()
@@ -31,4 +33,10 @@ if ((${#missing[@]})); then
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 else
   echo "setup: all ${#PACKAGES[@]} packages present"
+fi
+
+# The live view's front end (web/) is built from the npm registry with its
+# locked package-lock.json; the C++ server serves the built files.
+if [[ -f "$(dirname "$0")/build-web.sh" ]]; then
+  bash "$(dirname "$0")/build-web.sh"
 fi
