@@ -38,6 +38,7 @@ bsn_nanopb_generate(BSN_APP_GENERATED ${BSN_APP_PROTOS})
 add_library(bsn_app_profile STATIC
   src/cobs.cpp
   src/crc32.cpp
+  src/delta_batch.cpp
   src/host_link_frame.cpp
   src/messages.cpp
   src/profile_ids.cpp

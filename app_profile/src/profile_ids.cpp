@@ -16,6 +16,8 @@ const char* ClusterIdToString(uint16_t aClusterId) {
       return "node_status";
     case ClusterId::kNodeInfo:
       return "node_info";
+    case ClusterId::kOrientationDeltaBatch:
+      return "orientation_delta_batch";
     case ClusterId::kCommand:
       return "command";
     case ClusterId::kCommandResponse:

@@ -2,7 +2,7 @@
 # interop with the standard protobuf library (python3-protobuf).
 
 bsn_add_test(app_profile_messages_test
-  SOURCES messages_test.cpp samples_test.cpp budget_test.cpp
+  SOURCES messages_test.cpp samples_test.cpp budget_test.cpp delta_batch_test.cpp
   LIBS bsn_app_profile)
 
 bsn_add_test(app_profile_host_link_test

@@ -83,6 +83,7 @@ struct MessageTraits;
   }
 
 BSN_APP_CLUSTER_MESSAGE(bsn_OrientationBatch, kOrientationBatch);
+BSN_APP_CLUSTER_MESSAGE(bsn_OrientationDeltaBatch, kOrientationDeltaBatch);
 BSN_APP_CLUSTER_MESSAGE(bsn_RawBatch, kRawBatch);
 BSN_APP_CLUSTER_MESSAGE(bsn_CalibrationState, kCalibrationState);
 BSN_APP_CLUSTER_MESSAGE(bsn_NodeStatus, kNodeStatus);
@@ -106,6 +107,8 @@ BSN_APP_RECORD_MESSAGE(bsn_HostCommand, kHostCommand);
 // a profile version change.
 [[nodiscard]] Error ValidateOrientationBatch(const bsn_OrientationBatch& aBatch);
 [[nodiscard]] Error ValidateRawBatch(const bsn_RawBatch& aBatch);
+// Also rebuilds the samples (delta_batch.hpp): every integer in range.
+[[nodiscard]] Error ValidateOrientationDeltaBatch(const bsn_OrientationDeltaBatch& aBatch);
 [[nodiscard]] Error ValidateCalibrationState(const bsn_CalibrationState& aState);
 [[nodiscard]] Error ValidateNodeStatus(const bsn_NodeStatus& aStatus);
 [[nodiscard]] Error ValidateCommand(const bsn_Command& aCommand);
@@ -141,6 +144,10 @@ inline Error ValidateMessage(const bsn_HostCommand& aCommand) {
 template <>
 inline Error ValidateMessage(const bsn_OrientationBatch& aBatch) {
   return ValidateOrientationBatch(aBatch);
+}
+template <>
+inline Error ValidateMessage(const bsn_OrientationDeltaBatch& aBatch) {
+  return ValidateOrientationDeltaBatch(aBatch);
 }
 template <>
 inline Error ValidateMessage(const bsn_RawBatch& aBatch) {

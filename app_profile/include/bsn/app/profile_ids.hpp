@@ -36,6 +36,7 @@ enum class ClusterId : uint16_t {
   kCalibrationState = 0x0003,  // N
   kNodeStatus = 0x0004,        // N
   kNodeInfo = 0x0005,          // N
+  kOrientationDeltaBatch = 0x0006,  // N
   kCommand = 0x0010,           // C
   kCommandResponse = 0x0011,   // N
   kTimeSync = 0x0020,          // C (broadcast or unicast)
@@ -49,6 +50,7 @@ constexpr bool IsKnownCluster(uint16_t aClusterId) {
     case ClusterId::kCalibrationState:
     case ClusterId::kNodeStatus:
     case ClusterId::kNodeInfo:
+    case ClusterId::kOrientationDeltaBatch:
     case ClusterId::kCommand:
     case ClusterId::kCommandResponse:
     case ClusterId::kTimeSync:
