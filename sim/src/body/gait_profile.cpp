@@ -66,4 +66,32 @@ const JointAngleProfile& NormalAnkleDorsiflexion() {
   return kProfile;
 }
 
+const JointAngleProfile& WalkShoulderFlexion() {
+  static const JointAngleProfile kProfile({{0.00, -24.0}, {0.25, -10.0}, {0.50, 6.0}, {0.75, -8.0}});
+  return kProfile;
+}
+
+const JointAngleProfile& WalkElbowFlexion() {
+  static const JointAngleProfile kProfile({{0.00, 20.0}, {0.25, 28.0}, {0.50, 40.0}, {0.75, 32.0}});
+  return kProfile;
+}
+
+const JointAngleProfile& StairHipFlexion() {
+  static const JointAngleProfile kProfile({{0.00, 60.0}, {0.25, 40.0}, {0.50, 12.0}, {0.62, 10.0}, {0.78, 45.0},
+                                           {0.88, 65.0}});
+  return kProfile;
+}
+
+const JointAngleProfile& StairKneeFlexion() {
+  static const JointAngleProfile kProfile({{0.00, 60.0}, {0.20, 40.0}, {0.45, 10.0}, {0.60, 25.0}, {0.75, 90.0},
+                                           {0.88, 75.0}});
+  return kProfile;
+}
+
+const JointAngleProfile& StairAnkleDorsiflexion() {
+  static const JointAngleProfile kProfile({{0.00, -5.0}, {0.15, 15.0}, {0.45, 8.0}, {0.65, -15.0}, {0.78, 10.0},
+                                           {0.92, 5.0}});
+  return kProfile;
+}
+
 }  // namespace bsn::sim

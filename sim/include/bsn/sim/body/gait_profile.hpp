@@ -44,4 +44,28 @@ const JointAngleProfile& NormalHipFlexion();
 const JointAngleProfile& NormalKneeFlexion();
 const JointAngleProfile& NormalAnkleDorsiflexion();
 
+// Arm swing in level walking, phase of the same-side leg (Perry & Burnfield
+// 2010, ch. 8 "Arm"): each arm swings opposite to its leg through a total
+// arc of ~30 deg; the shoulder is at its peak extension (~24 deg) at the
+// same side's initial contact and flexes to ~6 deg at the opposite contact
+// (50 %). The elbow flexes as the arm swings forward; its 20-40 deg range
+// here is a rounded assumption in line with that chapter, not a data set.
+const JointAngleProfile& WalkShoulderFlexion();
+const JointAngleProfile& WalkElbowFlexion();
+
+// Stair ascent, one gait cycle = two stairs (0 = foot contact on the next
+// stair, stance until ~62 %): rounded key values after
+//   B. J. McFadyen and D. A. Winter, "An integrated biomechanical analysis
+//   of normal stair ascent and descent", J. Biomech. 21(9):733-744, 1988;
+//   E. Protopapadaki et al., "Hip, knee, ankle kinematics and kinetics
+//   during stair ascent and descent in healthy young individuals", Clin.
+//   Biomech. 22(2):203-210, 2007.
+// Hip ~60 deg flexed at contact, extending to ~10 deg at the end of stance,
+// ~65 deg peak in swing; knee ~60 deg at contact, ~10 deg at ~45 %, peak
+// ~90 deg in swing (~75 %); ankle ~15 deg dorsiflexion early in stance,
+// ~-15 deg at push-off, ~10 deg dorsiflexed in swing to clear the nosing.
+const JointAngleProfile& StairHipFlexion();
+const JointAngleProfile& StairKneeFlexion();
+const JointAngleProfile& StairAnkleDorsiflexion();
+
 }  // namespace bsn::sim
