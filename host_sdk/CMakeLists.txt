@@ -15,6 +15,7 @@ add_library(bsn_host STATIC
   src/tcp_transport.cpp
   src/file_transport.cpp
   src/node_stream.cpp
+  src/fast_parse.cpp
   src/decoder.cpp
   src/link_encoder.cpp
   src/node_command.cpp
@@ -36,3 +37,6 @@ add_subdirectory(python)
 # The example of docs/host-sdk.md.
 add_executable(bsn_host_example_print_stream examples/print_stream.cpp)
 target_link_libraries(bsn_host_example_print_stream PRIVATE bsn_host bsn_warnings)
+
+# The live view server (issue 11, host_sdk/view/; owned by view).
+add_subdirectory(view)

@@ -1,6 +1,8 @@
 // COBS encoder and in-place decoder (see cobs.hpp).
 #include "cobs.hpp"
 
+#include <cstring>
+
 namespace bsn {
 namespace app {
 
@@ -82,16 +84,13 @@ Error ParseCobsInPlace(uint8_t* aBuffer, size_t aLength, size_t& aDecodedLength)
     }
     ++in;
     const size_t dataLength = static_cast<size_t>(code) - 1;
-    if (dataLength > aLength - in) {
+    if (dataLength > aLength - in || std::memchr(aBuffer + in, 0, dataLength) != nullptr) {
       return Error::kParse;
     }
-    for (size_t i = 0; i < dataLength; ++i) {
-      const uint8_t value = aBuffer[in++];
-      if (value == 0) {
-        return Error::kParse;
-      }
-      aBuffer[out++] = value;
-    }
+    // Blocks move down by one octet per code octet already consumed.
+    std::memmove(aBuffer + out, aBuffer + in, dataLength);
+    in += dataLength;
+    out += dataLength;
     if (code != kMaxCode && in < aLength) {
       aBuffer[out++] = 0;
     }

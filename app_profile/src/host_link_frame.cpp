@@ -1,6 +1,8 @@
 // Host-link frame writer and deframer (see bsn/app/host_link_frame.hpp).
 #include "bsn/app/host_link_frame.hpp"
 
+#include <cstring>
+
 #include "cobs.hpp"
 #include "crc32.hpp"
 
@@ -51,32 +53,39 @@ Error HostLinkFramer::WriteFrame(RecordType aType, ByteView aBody, MutableByteVi
   return Error::kNone;
 }
 
+// Works a run of octets at a time: memchr finds the next delimiter and the
+// octets before it are copied in one piece (the host decoder's hot loop).
 bool HostLinkDeframer::Poll(ByteView& aInput, HostLinkRecord& aRecord) {
   size_t used = 0;
   bool found = false;
   while (used < aInput.size && !found) {
-    const uint8_t value = aInput[used++];
-    ++mCounters.bytesReceived;
-    if (value == kHostLinkDelimiter) {
-      if (mDiscarding) {
-        mDiscarding = false;  // The oversize chunk was counted when it overflowed.
-      } else if (mLength > 0) {
-        found = FinishChunk(aRecord);
+    const uint8_t* const start = aInput.data + used;
+    const size_t left = aInput.size - used;
+    const auto* delimiter = static_cast<const uint8_t*>(std::memchr(start, kHostLinkDelimiter, left));
+    const size_t run = delimiter != nullptr ? static_cast<size_t>(delimiter - start) : left;
+    if (!mDiscarding) {
+      if (run > mBuffer.size - mLength) {
+        ++mCounters.oversize;
+        mDiscarding = true;
+        mLength = 0;
+      } else {
+        std::memcpy(mBuffer.data + mLength, start, run);
+        mLength += run;
       }
-      mLength = 0;
-      continue;
     }
+    used += run;
+    if (delimiter == nullptr) {
+      break;
+    }
+    ++used;
     if (mDiscarding) {
-      continue;
+      mDiscarding = false;  // The oversize chunk was counted when it overflowed.
+    } else if (mLength > 0) {
+      found = FinishChunk(aRecord);
     }
-    if (mLength == mBuffer.size) {
-      ++mCounters.oversize;
-      mDiscarding = true;
-      mLength = 0;
-      continue;
-    }
-    mBuffer.data[mLength++] = value;
+    mLength = 0;
   }
+  mCounters.bytesReceived += static_cast<uint32_t>(used);
   aInput = aInput.Subview(used, aInput.size - used);
   return found;
 }

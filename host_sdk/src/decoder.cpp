@@ -6,6 +6,7 @@
 
 #include "bsn/app/host_link_frame.hpp"
 #include "bsn/app/messages.hpp"
+#include "fast_parse.hpp"
 #include "node_stream.hpp"
 
 namespace bsn::host {
@@ -70,9 +71,10 @@ class HostLinkDecoder::Impl {
   void OnRecord(const app::HostLinkRecord& aRecord) {
     switch (static_cast<app::RecordType>(aRecord.type)) {
       case app::RecordType::kNodeFrame: {
-        bsn_NodeFrame frame = bsn_NodeFrame_init_zero;
-        if (Parse(aRecord.body, frame, mCounters.malformedRecords)) {
-          OnNodeFrame(frame);
+        if (detail::ParseNodeFrame(aRecord.body, mFrame) == Error::kNone) {
+          OnNodeFrame(mFrame);
+        } else {
+          ++mCounters.malformedRecords;
         }
         break;
       }
@@ -124,9 +126,10 @@ class HostLinkDecoder::Impl {
     const ByteView payload(aFrame.payload.bytes, aFrame.payload.size);
     switch (static_cast<app::ClusterId>(aFrame.cluster_id)) {
       case app::ClusterId::kOrientationBatch: {
-        bsn_OrientationBatch batch = bsn_OrientationBatch_init_zero;
-        if (Parse(payload, batch, mCounters.malformedPayloads)) {
-          node.OnOrientation(aFrame, batch, mHostTimeUs, mClock, mSink, mCounters);
+        if (detail::ParseOrientationBatch(payload, mOrientation) == Error::kNone) {
+          node.OnOrientation(aFrame, mOrientation, mHostTimeUs, mClock, mSink, mCounters);
+        } else {
+          ++mCounters.malformedPayloads;
         }
         break;
       }
@@ -290,6 +293,9 @@ class HostLinkDecoder::Impl {
   app::HostLinkDeframer mDeframer;
   std::map<uint16_t, std::unique_ptr<detail::NodeStream>> mNodes;
   bsn_CoordinatorStatus mStatus = bsn_CoordinatorStatus_init_zero;
+  // The hot-path messages, parsed in place record after record.
+  bsn_NodeFrame mFrame = bsn_NodeFrame_init_zero;
+  bsn_OrientationBatch mOrientation = bsn_OrientationBatch_init_zero;
   int64_t mHostTimeUs = 0;
 };
 

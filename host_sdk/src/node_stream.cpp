@@ -41,7 +41,7 @@ bool ReadDcm(const bsn_OrientationBatch& aBatch, size_t aIndex, Dcm& aDcm, Quate
       if (app::GetQuaternion(aBatch, aIndex, q) != Error::kNone) return false;
       aQuaternion = NormaliseQuaternion(Quaternion{q.w, q.x, q.y, q.z});
       aHaveQ = true;
-      aDcm = QuaternionToDcm(aQuaternion);
+      aDcm = UnitQuaternionToDcm(aQuaternion);
       return true;
     }
     case bsn_Representation_REPRESENTATION_DCM: {
@@ -103,7 +103,7 @@ template <typename SampleT>
 void NodeStream::EmitLostSlots(const LossTracker::Outcome& aOutcome, int64_t aTimeUs, uint32_t aPeriodUs,
                                const ClockMapper& aClock, const HostLinkDecoder::Sink& aSink,
                                DecoderCounters& aCounters, bool aAfter) {
-  if (!mSettings.emitLostSlots) {
+  if (!mSettings.emitLostSlots || (aAfter ? aOutcome.gapAfter : aOutcome.gap) == 0) {
     return;
   }
   if (aAfter) {

@@ -37,9 +37,10 @@ Quaternion NormaliseQuaternion(const Quaternion& aQ) {
   return Quaternion{aQ.w / n, aQ.x / n, aQ.y / n, aQ.z / n};
 }
 
-Dcm QuaternionToDcm(const Quaternion& aQ) {
-  const Quaternion q = NormaliseQuaternion(aQ);
-  const double w = q.w, x = q.x, y = q.y, z = q.z;
+Dcm QuaternionToDcm(const Quaternion& aQ) { return UnitQuaternionToDcm(NormaliseQuaternion(aQ)); }
+
+Dcm UnitQuaternionToDcm(const Quaternion& aQ) {
+  const double w = aQ.w, x = aQ.x, y = aQ.y, z = aQ.z;
   return Dcm{1 - 2 * (y * y + z * z), 2 * (x * y - w * z),     2 * (x * z + w * y),
              2 * (x * y + w * z),     1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
              2 * (x * z - w * y),     2 * (y * z + w * x),     1 - 2 * (x * x + y * y)};

@@ -15,3 +15,6 @@ set_tests_properties(host_sdk_python PROPERTIES
   ENVIRONMENT "PYTHONPATH=${BSN_PYTHON_MODULE_DIR};BSN_CLI=$<TARGET_FILE:bsn>;MPLBACKEND=Agg"
   LABELS python TIMEOUT 300)
 bsn_add_test(host_sdk_command_test SOURCES command_test.cpp LIBS bsn_host)
+# The decoder's fast parsers (internal header) against nanopb.
+bsn_add_test(host_sdk_fast_parse_test SOURCES fast_parse_test.cpp LIBS bsn_host)
+target_include_directories(host_sdk_fast_parse_test PRIVATE ${PROJECT_SOURCE_DIR}/host_sdk/src)

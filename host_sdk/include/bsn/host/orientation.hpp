@@ -29,6 +29,7 @@ using Dcm = std::array<double, 9>;
 constexpr Dcm kIdentityDcm = {1, 0, 0, 0, 1, 0, 0, 0, 1};
 
 Dcm QuaternionToDcm(const Quaternion& aQ);  // normalises aQ first
+Dcm UnitQuaternionToDcm(const Quaternion& aQ);  // aQ already unit: skips the normalisation (hot path)
 Quaternion DcmToQuaternion(const Dcm& aR);  // w >= 0
 // Seed eq. 3.5-3.7: roll = atan2(R32, R33), pitch = asin(-R31), yaw = atan2(R21, R11).
 EulerAngles DcmToEuler(const Dcm& aR);

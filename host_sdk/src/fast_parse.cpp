@@ -1,0 +1,256 @@
+// Canonical-encoding fast path for NodeFrame and OrientationBatch (see
+// fast_parse.hpp). Protobuf wire format: tag = field << 3 | wire type;
+// wire type 0 varint, 1 fixed64, 2 length-delimited.
+#include "fast_parse.hpp"
+
+#include <cstring>
+
+namespace bsn::host::detail {
+
+namespace {
+
+constexpr uint32_t kVarint = 0;
+constexpr uint32_t kFixed64 = 1;
+constexpr uint32_t kDelimited = 2;
+
+// Reads the bytes; any surprise makes the caller fall back to nanopb.
+class WireReader {
+ public:
+  explicit WireReader(ByteView aBytes) : mPos(aBytes.data), mEnd(aBytes.data + aBytes.size) {}
+
+  bool AtEnd() const { return mPos == mEnd; }
+
+  // A varint of at most aMaxOctets octets (5 for 32-bit, 10 for 64-bit
+  // values); longer or truncated ones are not handled here.
+  bool Varint(uint64_t& aValue, size_t aMaxOctets) {
+    if (mPos < mEnd && *mPos < 0x80) {  // Most values here take one octet.
+      aValue = *mPos++;
+      return true;
+    }
+    uint64_t value = 0;
+    for (size_t i = 0; i < aMaxOctets && mPos < mEnd; ++i) {
+      const uint8_t octet = *mPos++;
+      if (i == 9 && octet > 1) {
+        return false;  // Bits beyond 64.
+      }
+      value |= static_cast<uint64_t>(octet & 0x7F) << (7 * i);
+      if ((octet & 0x80) == 0) {
+        aValue = value;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // A 32-bit field's varint whose value is at most aMax.
+  bool Uint(uint32_t& aValue, uint32_t aMax) {
+    uint64_t value = 0;
+    if (!Varint(value, 5) || value > aMax) {
+      return false;
+    }
+    aValue = static_cast<uint32_t>(value);
+    return true;
+  }
+
+  // A sint32 (zigzag) within [-aBound - 1, aBound].
+  bool Sint(int32_t& aValue, int32_t aBound) {
+    uint64_t raw = 0;
+    if (!Varint(raw, 5) || raw > 0xFFFFFFFFu) {
+      return false;
+    }
+    const auto zigzag = static_cast<uint32_t>(raw);
+    const int32_t value = static_cast<int32_t>(zigzag >> 1) ^ -static_cast<int32_t>(zigzag & 1);
+    if (value > aBound || value < -aBound - 1) {
+      return false;
+    }
+    aValue = value;
+    return true;
+  }
+
+  bool Fixed64(uint64_t& aValue) {
+    if (mEnd - mPos < 8) {
+      return false;
+    }
+    uint64_t value = 0;
+    for (int i = 7; i >= 0; --i) {
+      value = (value << 8) | mPos[i];
+    }
+    mPos += 8;
+    aValue = value;
+    return true;
+  }
+
+  bool Delimited(ByteView& aBytes) {
+    uint64_t length = 0;
+    if (!Varint(length, 5) || length > static_cast<uint64_t>(mEnd - mPos)) {
+      return false;
+    }
+    aBytes = ByteView(mPos, static_cast<size_t>(length));
+    mPos += length;
+    return true;
+  }
+
+  // The next tag: field number below 16 (one octet) and its wire type.
+  bool Tag(uint32_t& aField, uint32_t& aWireType) {
+    if (mPos == mEnd || (*mPos & 0x80) != 0) {
+      return false;
+    }
+    aField = *mPos >> 3;
+    aWireType = *mPos & 7;
+    ++mPos;
+    return true;
+  }
+
+ private:
+  const uint8_t* mPos;
+  const uint8_t* mEnd;
+};
+
+// Each field at most once: a repeated scalar is legal protobuf (the last
+// one wins) but not canonical, so nanopb handles it.
+bool FirstTime(uint32_t& aSeen, uint32_t aField) {
+  const uint32_t bit = 1u << aField;
+  if ((aSeen & bit) != 0) {
+    return false;
+  }
+  aSeen |= bit;
+  return true;
+}
+
+bool FastNodeFrame(ByteView aBytes, bsn_NodeFrame& aFrame) {
+  WireReader reader(aBytes);
+  uint32_t seen = 0;
+  while (!reader.AtEnd()) {
+    uint32_t field = 0;
+    uint32_t type = 0;
+    if (!reader.Tag(field, type) || !FirstTime(seen, field)) {
+      return false;
+    }
+    uint32_t narrow = 0;
+    bool ok = false;
+    switch (field) {
+      case bsn_NodeFrame_rx_time_us_tag:
+        ok = type == kVarint && reader.Varint(aFrame.rx_time_us, 10);
+        break;
+      case bsn_NodeFrame_short_address_tag:
+        ok = type == kVarint && reader.Uint(narrow, UINT16_MAX);
+        aFrame.short_address = static_cast<uint16_t>(narrow);
+        break;
+      case bsn_NodeFrame_ieee_address_tag:
+        ok = type == kFixed64 && reader.Fixed64(aFrame.ieee_address);
+        break;
+      case bsn_NodeFrame_rssi_dbm_tag: {
+        int32_t rssi = 0;
+        ok = type == kVarint && reader.Sint(rssi, INT8_MAX);
+        aFrame.rssi_dbm = static_cast<int8_t>(rssi);
+        break;
+      }
+      case bsn_NodeFrame_lqi_tag:
+        ok = type == kVarint && reader.Uint(narrow, UINT8_MAX);
+        aFrame.lqi = static_cast<uint8_t>(narrow);
+        break;
+      case bsn_NodeFrame_cluster_id_tag:
+        ok = type == kVarint && reader.Uint(narrow, UINT16_MAX);
+        aFrame.cluster_id = static_cast<uint16_t>(narrow);
+        break;
+      case bsn_NodeFrame_aps_counter_tag:
+        ok = type == kVarint && reader.Uint(narrow, UINT8_MAX);
+        aFrame.aps_counter = static_cast<uint8_t>(narrow);
+        break;
+      case bsn_NodeFrame_payload_tag: {
+        ByteView payload;
+        ok = type == kDelimited && reader.Delimited(payload) && payload.size <= sizeof(aFrame.payload.bytes);
+        if (ok) {
+          std::memcpy(aFrame.payload.bytes, payload.data, payload.size);
+          aFrame.payload.size = static_cast<pb_size_t>(payload.size);
+        }
+        break;
+      }
+      default:
+        break;
+    }
+    if (!ok) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool FastOrientationBatch(ByteView aBytes, bsn_OrientationBatch& aBatch) {
+  WireReader reader(aBytes);
+  uint32_t seen = 0;
+  while (!reader.AtEnd()) {
+    uint32_t field = 0;
+    uint32_t type = 0;
+    if (!reader.Tag(field, type) || !FirstTime(seen, field)) {
+      return false;
+    }
+    bool ok = false;
+    switch (field) {
+      case bsn_OrientationBatch_first_sample_index_tag:
+        ok = type == kVarint && reader.Uint(aBatch.first_sample_index, UINT32_MAX);
+        break;
+      case bsn_OrientationBatch_sample_period_us_tag:
+        ok = type == kVarint && reader.Uint(aBatch.sample_period_us, UINT32_MAX);
+        break;
+      case bsn_OrientationBatch_first_sample_time_us_tag:
+        ok = type == kVarint && reader.Uint(aBatch.first_sample_time_us, UINT32_MAX);
+        break;
+      case bsn_OrientationBatch_representation_tag: {
+        uint32_t value = 0;
+        // Only the enumerators: other values (negative ones are 10-octet
+        // varints) go to nanopb and then to the validation.
+        ok = type == kVarint && reader.Uint(value, _bsn_Representation_MAX);
+        aBatch.representation = static_cast<bsn_Representation>(value);
+        break;
+      }
+      case bsn_OrientationBatch_samples_tag: {
+        ByteView packed;
+        ok = type == kDelimited && reader.Delimited(packed);
+        WireReader values(packed);
+        while (ok && !values.AtEnd()) {
+          int32_t value = 0;
+          ok = aBatch.samples_count < sizeof(aBatch.samples) / sizeof(aBatch.samples[0]) &&
+               values.Sint(value, INT16_MAX);
+          aBatch.samples[aBatch.samples_count++] = static_cast<int16_t>(value);
+        }
+        break;
+      }
+      case bsn_OrientationBatch_flags_tag: {
+        uint32_t flags = 0;
+        ok = type == kVarint && reader.Uint(flags, UINT8_MAX);
+        aBatch.flags = static_cast<uint8_t>(flags);
+        break;
+      }
+      case bsn_OrientationBatch_dropped_components_tag:
+        ok = type == kVarint && reader.Uint(aBatch.dropped_components, UINT32_MAX);
+        break;
+      default:
+        break;
+    }
+    if (!ok) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+Error ParseNodeFrame(ByteView aBytes, bsn_NodeFrame& aFrame) {
+  aFrame = bsn_NodeFrame_init_zero;
+  if (FastNodeFrame(aBytes, aFrame)) {
+    return app::ValidateMessage(aFrame);
+  }
+  return app::ParseMessage(aBytes, aFrame);
+}
+
+Error ParseOrientationBatch(ByteView aBytes, bsn_OrientationBatch& aBatch) {
+  aBatch = bsn_OrientationBatch_init_zero;
+  if (FastOrientationBatch(aBytes, aBatch)) {
+    return app::ValidateMessage(aBatch);
+  }
+  return app::ParseMessage(aBytes, aBatch);
+}
+
+}  // namespace bsn::host::detail
