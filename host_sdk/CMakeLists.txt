@@ -39,4 +39,6 @@ add_executable(bsn_host_example_print_stream examples/print_stream.cpp)
 target_link_libraries(bsn_host_example_print_stream PRIVATE bsn_host bsn_warnings)
 
 # The live view server (issue 11, host_sdk/view/; owned by view).
-add_subdirectory(view)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/view/CMakeLists.txt)  # until view's folder is committed
+  add_subdirectory(view)
+endif()
