@@ -18,6 +18,7 @@ add_library(bsn_sim STATIC
   src/body/body_model.cpp
   src/body/motion_script.cpp
   src/body/motion_plan.cpp
+  src/body/body_scenario.cpp
 )
 target_include_directories(bsn_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bsn_sim PUBLIC bsn_mac bsn_stack_sim bsn_node PRIVATE tomlplusplus::tomlplusplus bsn_warnings)

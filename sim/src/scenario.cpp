@@ -4,12 +4,15 @@
 #include "bsn/sim/scenario.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include <toml++/toml.h>
+
+#include "bsn/sim/body/body_model.hpp"
 
 namespace bsn::sim {
 
@@ -169,6 +172,24 @@ void ApplyOverride(toml::table& aRoot, const std::string& aOverride, Context& aC
       table->insert_or_assign(part, toml::table{});
       node = table->get(part);
     }
+    // nodes.3.rate: the 3rd [[nodes]] table (1-based, as fault.node).
+    if (node->is_array_of_tables()) {
+      toml::array& array = *node->as_array();
+      const size_t next = key.find('.', dot + 1);
+      const std::string index = key.substr(dot + 1, next == std::string::npos ? std::string::npos : next - dot - 1);
+      char* end = nullptr;
+      const long number = std::strtol(index.c_str(), &end, 10);
+      if (next == std::string::npos || index.empty() || *end != '\0' || number < 1 ||
+          static_cast<size_t>(number) > array.size()) {
+        throw ScenarioError("--set " + aOverride + ": '" + key.substr(0, dot) + "' has " +
+                            std::to_string(array.size()) + " tables; expected " + key.substr(0, dot) +
+                            ".N.KEY=VALUE with N in 1.." + std::to_string(array.size()));
+      }
+      table = array.get(static_cast<size_t>(number - 1))->as_table();
+      dot = next;
+      start = dot + 1;
+      continue;
+    }
     if (!node->is_table()) {
       throw ScenarioError("--set " + aOverride + ": key '" + key.substr(0, dot) + "' is not a table");
     }
@@ -256,6 +277,173 @@ FaultConfig ReadFault(TableReader& aReader, const Context& aContext, int aNodes)
   return out;
 }
 
+
+// An offset on a segment: [x, y, z] within 2 m of its joint.
+void ReadOffset(TableReader& aReader, const Context& aContext, const std::string& aKey, Vec3& aOut) {
+  aReader.Position(aKey, aOut);
+  if (std::fabs(aOut.x) > 2.0 || std::fabs(aOut.y) > 2.0 || std::fabs(aOut.z) > 2.0) {
+    Fail(aContext, aReader.Path(aKey), aReader.Take(aKey), "offset out of range [-2, 2] m on each axis");
+  }
+}
+
+void ReadSegment(TableReader& aReader, const Context& aContext, std::string& aOut) {
+  aReader.String("segment", aOut);
+  Segment segment;
+  if (!ParseSegment(aOut.c_str(), segment)) {
+    std::string names;
+    for (int i = 0; i < kSegmentCount; ++i) names += (i ? ", " : "") + std::string(SegmentName(static_cast<Segment>(i)));
+    Fail(aContext, aReader.Path("segment"), aReader.Take("segment"),
+         "'" + aOut + "' is not a body segment (" + names + ")");
+  }
+}
+
+BodyNodeConfig ReadBodyNode(TableReader& aReader, const Context& aContext, const toml::node& aTable) {
+  BodyNodeConfig out;
+  out.line = static_cast<int>(aTable.source().begin.line);
+  aReader.String("label", out.label);
+  // NodeAppSettings keeps 15 characters of a label (bsn.NodeInfo.label).
+  if (out.label.empty() || out.label.size() > 15) {
+    Fail(aContext, aReader.Path("label"), aReader.Take("label") ? aReader.Take("label") : &aTable,
+         "every node needs a label of 1..15 characters");
+  }
+  if (aReader.Take("segment") == nullptr) Fail(aContext, aReader.Path("segment"), &aTable, "every node needs a segment");
+  ReadSegment(aReader, aContext, out.segment);
+  ReadOffset(aReader, aContext, "offset", out.offset);
+  if (aReader.Take("tx_power_dbm") != nullptr) {
+    int power = 0;
+    aReader.Integer("tx_power_dbm", -30, 10, power);
+    out.txPowerDbm = power;
+  }
+  // bsn.SetRate accepts 10..200 Hz (node_app.hpp).
+  aReader.Integer("rate", 10, 200, out.rate);
+  aReader.Choice("stream", {"orientation", "raw", "both"}, out.stream);
+  aReader.Choice("fusion", {"dcm", "madgwick", "robust"}, out.fusion);
+  aReader.Number("crystal_ppm", 0.0, 1000.0, out.crystalPpm);
+  aReader.Bool("rx_off_when_idle", out.rxOffWhenIdle);
+  aReader.Finish();
+  return out;
+}
+
+// One [[motion.steps]] table; only the keys of its kind are read, so a key
+// of another kind is reported as unknown.
+MotionStep ReadMotionStep(TableReader& aReader, const Context& aContext, const toml::node& aTable, bool aLast) {
+  MotionStep out;
+  std::string kind;
+  aReader.String("kind", kind);
+  if (!ParseMotionKind(kind, out.kind)) {
+    Fail(aContext, aReader.Path("kind"), aReader.Take("kind") ? aReader.Take("kind") : &aTable,
+         "'" + kind + "' is not one of: stand, walk, stairs, sit_to_stand, goniometer, calibration");
+  }
+  switch (out.kind) {
+    case MotionKind::kStand:
+    case MotionKind::kWalk:
+      aReader.Number("duration", 0.1, 1e6, out.durationS);
+      if (out.durationS <= 0.0 && !aLast) {
+        Fail(aContext, aReader.Path("duration"), &aTable, "a " + kind + " step before the last needs a duration");
+      }
+      if (out.kind == MotionKind::kWalk) {
+        // Adult walking cadences ~40-200 steps/min, speeds up to ~2.5 m/s.
+        aReader.Number("cadence", 40.0, 200.0, out.cadenceStepsPerMin);
+        aReader.Number("speed", 0.0, 3.0, out.speedMps);
+      }
+      break;
+    case MotionKind::kStairs:
+      aReader.Integer("stairs", 1, 500, out.stairs);
+      out.cadenceStepsPerMin = 90.0;  // stair ascent is slower than level walking
+      aReader.Number("cadence", 40.0, 200.0, out.cadenceStepsPerMin);
+      aReader.Number("step_height", 0.05, 0.30, out.stepHeightM);
+      aReader.Number("step_depth", 0.15, 0.60, out.stepDepthM);
+      break;
+    case MotionKind::kSitToStand:
+      aReader.Number("sit_seconds", 0.5, 600.0, out.sitSeconds);
+      aReader.Number("rise_seconds", 0.5, 10.0, out.riseSeconds);
+      break;
+    case MotionKind::kGoniometer: {
+      std::string axis = "roll";
+      aReader.Choice("axis", {"roll", "pitch", "yaw"}, axis);
+      out.axis = axis == "roll" ? RotationAxis::kRoll : axis == "pitch" ? RotationAxis::kPitch : RotationAxis::kYaw;
+      aReader.Number("step_deg", 1.0, 180.0, out.stepDeg);
+      aReader.Number("max_deg", 0.0, 360.0, out.maxDeg);
+      aReader.Number("hold", 0.5, 600.0, out.holdSeconds);
+      aReader.Number("transition", 0.05, 60.0, out.transitionSeconds);
+      aReader.Integer("repetitions", 1, 100, out.repetitions);
+      if (out.maxDeg < out.stepDeg) Fail(aContext, aReader.Path("max_deg"), aReader.Take("max_deg"), "must be >= step_deg");
+      if (out.transitionSeconds >= out.holdSeconds) {
+        Fail(aContext, aReader.Path("transition"), aReader.Take("transition"), "must be shorter than hold");
+      }
+      break;
+    }
+    case MotionKind::kCalibration:
+      aReader.Integer("rotations", 1, 1000, out.rotations);
+      out.holdSeconds = 2.0;
+      aReader.Number("hold", 0.5, 600.0, out.holdSeconds);
+      aReader.Number("transition", 0.05, 60.0, out.transitionSeconds);
+      break;
+  }
+  aReader.Finish();
+  return out;
+}
+
+void ReadFaultsAndInterference(TableReader& aTop, const Context& aContext, int aNodes, Scenario& aScenario) {
+  if (const toml::array* array = aTop.TableArray("interference")) {
+    for (size_t i = 0; i < array->size(); ++i) {
+      TableReader reader(*array->get(i)->as_table(), "interference[" + std::to_string(i) + "]", aContext);
+      aScenario.interference.push_back(ReadInterference(reader));
+    }
+  }
+  if (const toml::array* array = aTop.TableArray("fault")) {
+    for (size_t i = 0; i < array->size(); ++i) {
+      TableReader reader(*array->get(i)->as_table(), "fault[" + std::to_string(i) + "]", aContext);
+      aScenario.faults.push_back(ReadFault(reader, aContext, aNodes));
+    }
+  }
+}
+
+void ReadBody(TableReader& aTop, const Context& aContext, Scenario& aScenario) {
+  BodyScenarioConfig& body = aScenario.body;
+  aScenario.coordinator.channel = 15;
+  aTop.Integer("rate", 10, 200, body.rate);
+  aTop.Integer("tx_power_dbm", -30, 10, body.txPowerDbm);
+  aTop.Number("measure_from", 0.0, 1e6, body.measureFrom);
+  if (const toml::table* table = aTop.Table("body")) {
+    TableReader reader(*table, "body", aContext);
+    // Adult statures; the segment proportions (body_model.hpp) hold for adults.
+    reader.Number("height_m", 1.2, 2.2, body.heightM);
+    reader.Finish();
+  }
+  if (const toml::table* table = aTop.Table("coordinator")) {
+    TableReader reader(*table, "coordinator", aContext);
+    reader.Integer("channel", 11, 26, aScenario.coordinator.channel);
+    if (reader.Take("segment") != nullptr) ReadSegment(reader, aContext, body.coordinatorSegment);
+    ReadOffset(reader, aContext, "offset", body.coordinatorOffset);
+    reader.Finish();
+  }
+  const toml::array* nodes = aTop.TableArray("nodes");
+  if (nodes == nullptr || nodes->empty()) {
+    Fail(aContext, "nodes", nodes, "a body scenario needs [[nodes]] tables (label, segment, ...)");
+  }
+  std::set<std::string> labels;
+  for (size_t i = 0; i < nodes->size(); ++i) {
+    const toml::node& table = *nodes->get(i);
+    TableReader reader(*table.as_table(), "nodes." + std::to_string(i + 1), aContext);
+    body.nodes.push_back(ReadBodyNode(reader, aContext, table));
+    if (!labels.insert(body.nodes.back().label).second) {
+      Fail(aContext, reader.Path("label"), reader.Take("label"), "label '" + body.nodes.back().label + "' is used twice");
+    }
+  }
+  body.motion.seed = aScenario.seed;
+  if (const toml::table* motion = aTop.Table("motion")) {
+    TableReader reader(*motion, "motion", aContext);
+    if (const toml::array* steps = reader.TableArray("steps")) {
+      for (size_t i = 0; i < steps->size(); ++i) {
+        const toml::node& table = *steps->get(i);
+        TableReader stepReader(*table.as_table(), "motion.steps." + std::to_string(i + 1), aContext);
+        body.motion.steps.push_back(ReadMotionStep(stepReader, aContext, table, i + 1 == steps->size()));
+      }
+    }
+    reader.Finish();
+  }
+}
 }  // namespace
 
 Scenario ParseScenario(const std::string& aText, const std::string& aSourceName,
@@ -275,12 +463,18 @@ Scenario ParseScenario(const std::string& aText, const std::string& aSourceName,
   Scenario scenario;
   TableReader top(root, "", context);
   top.String("name", scenario.name);
-  top.Choice("scenario", {"star"}, scenario.kind);
+  top.Choice("scenario", {"star", "body"}, scenario.kind);
   top.String("description", scenario.description);
   top.Number("duration", 0.001, 1e6, scenario.duration);
   int64_t seed = 1;
   top.Integer("seed", 0, INT64_MAX, seed);
   scenario.seed = static_cast<uint64_t>(seed);
+  if (scenario.kind == "body") {
+    ReadBody(top, context, scenario);
+    ReadFaultsAndInterference(top, context, static_cast<int>(scenario.body.nodes.size()), scenario);
+    top.Finish();
+    return scenario;
+  }
   top.Integer("nodes", 1, 254, scenario.star.nodes);
   top.Number("distance", 0.01, 10000.0, scenario.star.distance);
   // aMaxMACPayloadSize for a short-addressed data frame with PAN ID
@@ -299,18 +493,7 @@ Scenario ParseScenario(const std::string& aText, const std::string& aSourceName,
     TableReader reader(*table, "coordinator", context);
     ReadCoordinator(reader, scenario.coordinator);
   }
-  if (const toml::array* array = top.TableArray("interference")) {
-    for (size_t i = 0; i < array->size(); ++i) {
-      TableReader reader(*array->get(i)->as_table(), "interference[" + std::to_string(i) + "]", context);
-      scenario.interference.push_back(ReadInterference(reader));
-    }
-  }
-  if (const toml::array* array = top.TableArray("fault")) {
-    for (size_t i = 0; i < array->size(); ++i) {
-      TableReader reader(*array->get(i)->as_table(), "fault[" + std::to_string(i) + "]", context);
-      scenario.faults.push_back(ReadFault(reader, context, scenario.star.nodes));
-    }
-  }
+  ReadFaultsAndInterference(top, context, scenario.star.nodes, scenario);
   top.Finish();
   return scenario;
 }

@@ -115,6 +115,17 @@ void BodyModel::Plan::Add(const MotionStep& aStep, uint64_t aSeed) {
   Step step;
   step.step = aStep;
   step.seconds = MotionStepSeconds(aStep);
+  if (aStep.kind == MotionKind::kStairs) {
+    // The feet stand on different stairs, so the lowest-foot contact of
+    // level walking would switch feet with a jump; the pelvis instead rises
+    // steadily at the stair gait's mean height (no vertical bobbing).
+    constexpr int kSamples = 200;
+    for (int i = 0; i < kSamples; ++i) {
+      BodyPose pose;
+      pose.angles = GaitAngles(static_cast<double>(i) / kSamples, true);
+      step.stairPelvisZ += GroundedZ(pose, 0.0) / kSamples;
+    }
+  }
   if (aStep.kind == MotionKind::kCalibration) {
     Rng rng(aSeed, 0x6ca1 + mSteps.size());
     step.targets.push_back(Eigen::Quaterniond::Identity());
@@ -190,14 +201,14 @@ BodyPose BodyModel::Plan::StepPose(const Step& aStep, double aLocal) const {
       break;
     }
     case MotionKind::kStairs: {
-      // One stair per step: the pelvis climbs the riser and moves one tread
-      // forward per step period, on top of the gait's own bobbing.
+      // One stair per step: the pelvis climbs one riser and moves one tread
+      // forward per step period.
       const double stepPeriod = 60.0 / m.cadenceStepsPerMin;
       const double phase = aLocal / (2.0 * stepPeriod);
       const double climbed = aLocal / stepPeriod;
       pose.angles = GaitAngles(phase - std::floor(phase), true);
       pose.pelvisPosition.x() = aStep.origin.x() + m.stepDepthM * climbed;
-      pose.pelvisPosition.z() = GroundedZ(pose, aStep.groundZ + m.stepHeightM * climbed);
+      pose.pelvisPosition.z() = aStep.groundZ + aStep.stairPelvisZ + m.stepHeightM * climbed;
       break;
     }
     case MotionKind::kSitToStand:

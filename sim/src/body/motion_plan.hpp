@@ -26,6 +26,7 @@ class BodyModel::Plan {
     double blend = 0.0;    // cross-fade from the previous step, s
     Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // pelvis point where the step starts
     double groundZ = 0.0;  // floor level under the feet
+    double stairPelvisZ = 0.0;  // stairs: mean pelvis height of the stair gait above the feet's floor
     std::vector<Eigen::Quaterniond> targets;  // calibration orientations
   };
 

@@ -11,6 +11,7 @@
 
 #include "bsn/node/fusion/fusion_types.hpp"
 #include "bsn/sim/body/body_model.hpp"
+#include "bsn/sim/body/motion_script.hpp"
 
 namespace bsn::sim {
 
@@ -30,8 +31,14 @@ struct BodyNodeSpec {
 struct BodyNetworkConfig {
   uint64_t seed = 1;
   double seconds = 30.0;
-  double standSeconds = 3.0;  // standing still before walking starts
+  // Without a motion script: standing still (the pose at walking time 0)
+  // for standSeconds, then walking with `walk`.
+  double standSeconds = 3.0;
   WalkParams walk;
+  // The motion script; when not empty it drives the body from time 0 and
+  // standSeconds must be 0 (the script has its own stand steps). See
+  // MakeBodyModel().
+  MotionScript motion;
   uint16_t rateHz = 50;
   uint8_t channel = 15;
   int8_t txPowerDbm = 0;
@@ -46,5 +53,10 @@ struct BodyNetworkConfig {
   // virtual time), as `bsn record` would write it.
   std::string recordPath;
 };
+
+// The body model of a run: BodyModel(body, motion) with a motion script,
+// else the walking BodyModel(body, walk) (the caller shifts time by
+// standSeconds).
+BodyModel MakeBodyModel(const BodyNetworkConfig& aConfig);
 
 }  // namespace bsn::sim

@@ -5,9 +5,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "bsn/sim/body/motion_script.hpp"
 
 namespace bsn::sim {
 
@@ -78,15 +81,43 @@ struct StarConfig {
   double crystalPpm = 0.0;  // per-node clock error bound: period scaled by 1 + U(-ppm, ppm) 1e-6
 };
 
+// [[nodes]] of a body scenario: one MARG node strapped to a segment.
+struct BodyNodeConfig {
+  std::string label;
+  std::string segment;  // a body segment name (body_model.hpp)
+  Vec3 offset;          // m, in the segment frame from its proximal joint
+  std::optional<int> txPowerDbm;  // unset: the scenario's tx_power_dbm
+  int rate = 0;                   // Hz; 0: the scenario's rate
+  std::string stream = "orientation";  // orientation | raw | both
+  std::string fusion = "robust";       // dcm | madgwick | robust
+  double crystalPpm = 0.0;
+  bool rxOffWhenIdle = false;
+  int line = 0;  // where the table starts (error messages)
+};
+
+// The body scenario ("scenario = \"body\""): a coordinator and MARG nodes
+// worn on the body model, moved by the motion script.
+struct BodyScenarioConfig {
+  int rate = 50;         // Hz, every node unless it sets its own
+  int txPowerDbm = 0;    // coordinator and nodes
+  double heightM = 1.75; // [body] height_m
+  double measureFrom = 5.0;  // s: orientation and knee errors from here on
+  std::string coordinatorSegment = "pelvis";
+  Vec3 coordinatorOffset{-0.10, 0.0, 0.05};
+  std::vector<BodyNodeConfig> nodes;
+  MotionScript motion;
+};
+
 struct Scenario {
   std::string name;
-  std::string kind = "star";  // only "star" runs today
+  std::string kind = "star";  // "star" (plain MAC) or "body"
   std::string description;
   double duration = 10.0;  // s
   uint64_t seed = 1;
   ChannelModelConfig channel;
   CoordinatorConfig coordinator;
-  StarConfig star;
+  StarConfig star;   // kind "star"
+  BodyScenarioConfig body;  // kind "body"
   std::vector<InterferenceConfig> interference;
   std::vector<FaultConfig> faults;
 };

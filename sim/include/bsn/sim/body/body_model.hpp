@@ -9,10 +9,11 @@
 // mounting has that orientation. Leg and arm segments hang down from their
 // proximal joint (-z), trunk and head stand up from theirs (+z).
 //
-// Pelvis height (walking, standing, stairs, sit-to-stand): the lowest foot
-// point (heel or toe) of the two legs rests on the ground (z = 0, or the
-// stair reached), through a soft minimum over kContactSoftnessM so the
-// vertical velocity is continuous. Walking moves the pelvis forward at the
+// Pelvis height (walking, standing, sit-to-stand): the lowest foot point
+// (heel or toe) of the two legs rests on the floor (z = 0, or the landing
+// the stairs led to), through a soft minimum over kContactSoftnessM so the
+// vertical velocity is continuous. On stairs the pelvis rises one riser per
+// step at the stair gait's mean height (the feet are on different stairs). Walking moves the pelvis forward at the
 // walking speed; standing up keeps the feet where they are. The goniometer
 // and calibration steps turn the whole body (a rig) about the pelvis point.
 // Not modelled: pelvic tilt, rotation and obliquity, frontal/transverse
