@@ -133,6 +133,13 @@ class HostLinkDecoder::Impl {
         }
         break;
       }
+      case app::ClusterId::kOrientationDeltaBatch: {
+        bsn_OrientationDeltaBatch batch = bsn_OrientationDeltaBatch_init_zero;
+        if (Parse(payload, batch, mCounters.malformedPayloads)) {
+          node.OnOrientationDelta(aFrame, batch, mClock, mSink, mCounters);
+        }
+        break;
+      }
       case app::ClusterId::kRawBatch: {
         bsn_RawBatch batch = bsn_RawBatch_init_zero;
         if (Parse(payload, batch, mCounters.malformedPayloads)) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "bsn/app/delta_batch.hpp"
 #include "bsn/app/samples.hpp"
 
 namespace bsn::host::detail {
@@ -12,11 +13,11 @@ namespace bsn::host::detail {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-uint32_t FlagsOf(const bsn_OrientationBatch& aBatch) {
+uint32_t FlagsOf(uint32_t aBatchFlags) {
   uint32_t flags = 0;
-  flags |= (aBatch.flags & bsn_OrientationFlag_ORIENTATION_FLAG_CALIBRATED) ? kSampleCalibrated : 0;
-  flags |= (aBatch.flags & bsn_OrientationFlag_ORIENTATION_FLAG_MAGNETIC_DISTURBANCE) ? kSampleMagDisturbance : 0;
-  flags |= (aBatch.flags & bsn_OrientationFlag_ORIENTATION_FLAG_ACCELEROMETER_SATURATED) ? kSampleAccelSaturated : 0;
+  flags |= (aBatchFlags & bsn_OrientationFlag_ORIENTATION_FLAG_CALIBRATED) ? kSampleCalibrated : 0;
+  flags |= (aBatchFlags & bsn_OrientationFlag_ORIENTATION_FLAG_MAGNETIC_DISTURBANCE) ? kSampleMagDisturbance : 0;
+  flags |= (aBatchFlags & bsn_OrientationFlag_ORIENTATION_FLAG_ACCELEROMETER_SATURATED) ? kSampleAccelSaturated : 0;
   return flags;
 }
 
@@ -141,23 +142,53 @@ void NodeStream::EmitLostSlotsAfter(const LossTracker::Outcome& aOutcome, int64_
 void NodeStream::OnOrientation(const bsn_NodeFrame& aFrame, const bsn_OrientationBatch& aBatch, int64_t,
                                const ClockMapper& aClock, const HostLinkDecoder::Sink& aSink,
                                DecoderCounters& aCounters) {
-  const size_t count = app::GetSampleCount(aBatch);
-  const int64_t firstTime = RestoreTime(aBatch.first_sample_time_us, aFrame.rx_time_us);
+  const BatchHeader header{aBatch.first_sample_index, aBatch.sample_period_us, aBatch.first_sample_time_us,
+                           FlagsOf(aBatch.flags), app::GetSampleCount(aBatch)};
+  EmitOrientation(aFrame, header, aClock, aSink, aCounters,
+                  [&](size_t aIndex, Dcm& aDcm, Quaternion& aQuaternion, bool& aHaveQ) {
+                    return ReadDcm(aBatch, aIndex, aDcm, aQuaternion, aHaveQ);
+                  });
+}
+
+void NodeStream::OnOrientationDelta(const bsn_NodeFrame& aFrame, const bsn_OrientationDeltaBatch& aBatch,
+                                    const ClockMapper& aClock, const HostLinkDecoder::Sink& aSink,
+                                    DecoderCounters& aCounters) {
+  app::DeltaSample samples[app::kMaxDeltaBatchSamples];
+  size_t count = 0;
+  if (app::ReadDeltaBatch(aBatch, samples, app::kMaxDeltaBatchSamples, count) != Error::kNone) {
+    return;  // Parse validated it already.
+  }
+  const BatchHeader header{aBatch.first_sample_index, aBatch.sample_period_us, aBatch.first_sample_time_us,
+                           FlagsOf(aBatch.flags), count};
+  EmitOrientation(aFrame, header, aClock, aSink, aCounters,
+                  [&](size_t aIndex, Dcm& aDcm, Quaternion& aQuaternion, bool& aHaveQ) {
+                    const app::Quaternion q = app::DeltaSampleToQuaternion(samples[aIndex], aBatch.dropped_component);
+                    aQuaternion = NormaliseQuaternion(Quaternion{q.w, q.x, q.y, q.z});
+                    aDcm = UnitQuaternionToDcm(aQuaternion);
+                    aHaveQ = true;
+                    return true;
+                  });
+}
+
+template <typename ReadSample>
+void NodeStream::EmitOrientation(const bsn_NodeFrame& aFrame, const BatchHeader& aHeader, const ClockMapper& aClock,
+                                 const HostLinkDecoder::Sink& aSink, DecoderCounters& aCounters,
+                                 ReadSample&& aRead) {
+  const int64_t firstTime = RestoreTime(aHeader.firstSampleTimeUs, aFrame.rx_time_us);
   const auto rxTime = static_cast<int64_t>(aFrame.rx_time_us);
   mOrientationStats.OnFrame(rxTime, aFrame.rssi_dbm, aFrame.lqi, firstTime);
-  const uint32_t batchFlags = FlagsOf(aBatch);
-  for (size_t i = 0; i < count; ++i) {
-    const uint32_t counter = aBatch.first_sample_index + static_cast<uint32_t>(i);
-    const int64_t sampleTime = firstTime + static_cast<int64_t>(i) * aBatch.sample_period_us;
+  for (size_t i = 0; i < aHeader.count; ++i) {
+    const uint32_t counter = aHeader.firstSampleIndex + static_cast<uint32_t>(i);
+    const int64_t sampleTime = firstTime + static_cast<int64_t>(i) * aHeader.samplePeriodUs;
     const LossTracker::Outcome outcome = mOrientationStats.OnSample(counter, sampleTime, rxTime);
     if (outcome.verdict == LossTracker::Verdict::kDuplicate || outcome.verdict == LossTracker::Verdict::kLate) {
       continue;  // counted by the tracker; a duplicate adds no information
     }
-    EmitLostSlots<OrientationSample>(outcome, sampleTime, aBatch.sample_period_us, aClock, aSink, aCounters, false);
+    EmitLostSlots<OrientationSample>(outcome, sampleTime, aHeader.samplePeriodUs, aClock, aSink, aCounters, false);
     OrientationSample sample;
-    uint32_t flags = batchFlags | (outcome.verdict == LossTracker::Verdict::kOutOfOrder ? kSampleOutOfOrder : 0);
+    uint32_t flags = aHeader.flags | (outcome.verdict == LossTracker::Verdict::kOutOfOrder ? kSampleOutOfOrder : 0);
     bool haveQ = false;
-    if (!ReadDcm(aBatch, i, sample.dcm, sample.quaternion, haveQ)) {
+    if (!aRead(i, sample.dcm, sample.quaternion, haveQ)) {
       continue;
     }
     if (mReference) {
@@ -176,7 +207,7 @@ void NodeStream::OnOrientation(const bsn_NodeFrame& aFrame, const bsn_Orientatio
     sample.header = MakeHeader(outcome.index, sampleTime, flags, aClock);
     ++aCounters.samples;
     aSink(Event(std::move(sample)));
-    EmitLostSlots<OrientationSample>(outcome, sampleTime, aBatch.sample_period_us, aClock, aSink, aCounters, true);
+    EmitLostSlots<OrientationSample>(outcome, sampleTime, aHeader.samplePeriodUs, aClock, aSink, aCounters, true);
   }
 }
 

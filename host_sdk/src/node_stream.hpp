@@ -25,6 +25,8 @@ class NodeStream {
   void OnFrame(const bsn_NodeFrame& aFrame);
   void OnOrientation(const bsn_NodeFrame& aFrame, const bsn_OrientationBatch& aBatch, int64_t aHostTimeUs,
                      const ClockMapper& aClock, const HostLinkDecoder::Sink& aSink, DecoderCounters& aCounters);
+  void OnOrientationDelta(const bsn_NodeFrame& aFrame, const bsn_OrientationDeltaBatch& aBatch,
+                          const ClockMapper& aClock, const HostLinkDecoder::Sink& aSink, DecoderCounters& aCounters);
   void OnRaw(const bsn_NodeFrame& aFrame, const bsn_RawBatch& aBatch, const ClockMapper& aClock,
              const HostLinkDecoder::Sink& aSink, DecoderCounters& aCounters);
   void OnStatus(const NodeStatusUpdate& aStatus);
@@ -36,6 +38,20 @@ class NodeStream {
   uint64_t IeeeAddress() const { return mIeeeAddress; }
 
  private:
+  // What both orientation batch messages say about their samples.
+  struct BatchHeader {
+    uint32_t firstSampleIndex;
+    uint32_t samplePeriodUs;
+    uint32_t firstSampleTimeUs;
+    uint32_t flags;  // kSample* flags of the batch
+    size_t count;
+  };
+  // Turns a batch into sample events; aRead(i, dcm, quaternion, haveQ)
+  // reads sample i (false: skip it).
+  template <typename ReadSample>
+  void EmitOrientation(const bsn_NodeFrame& aFrame, const BatchHeader& aHeader, const ClockMapper& aClock,
+                       const HostLinkDecoder::Sink& aSink, DecoderCounters& aCounters, ReadSample&& aRead);
+
   // The 64-bit network time of a 32-bit sample time: the value nearest
   // before the frame's rx time with the same low 32 bits.
   static int64_t RestoreTime(uint32_t aLow, uint64_t aRxTimeUs);

@@ -51,8 +51,8 @@ Error NodeApp::SetSettings(const NodeAppSettings& aSettings) {
   const int32_t mode = app::EnumValue(aSettings.streamMode);
   const int32_t representation = app::EnumValue(aSettings.representation);
   if (!IsValidRate(aSettings.rateHz) || mode < _bsn_StreamMode_MIN || mode > _bsn_StreamMode_MAX ||
-      app::ComponentsPerSample(representation) == 0 || aSettings.rawBatchSamples > app::kMaxRawSamples ||
-      aSettings.orientationBatchSamples > app::kMaxOrientationValues / app::ComponentsPerSample(representation) ||
+      app::MaxOrientationSamples(representation) == 0 || aSettings.rawBatchSamples > app::kMaxRawSamples ||
+      aSettings.orientationBatchSamples > app::MaxOrientationSamples(representation) ||
       (aSettings.rxOffWhenIdle && mPollHook == nullptr) || aSettings.pollIntervalUs <= 0 ||
       aSettings.statusIntervalUs <= 0 || aSettings.calibrationIntervalUs <= 0) {
     return Error::kInvalidArgs;
@@ -233,8 +233,7 @@ bool NodeApp::StreamsOrientation() const {
 bool NodeApp::StreamsRaw() const { return mSettings.streamMode != bsn_StreamMode_STREAM_MODE_ORIENTATION; }
 
 size_t NodeApp::GetOrientationBatchCapacity() const {
-  const size_t budget =
-      app::kMaxOrientationValues / app::ComponentsPerSample(app::EnumValue(mSettings.representation));
+  const size_t budget = app::MaxOrientationSamples(app::EnumValue(mSettings.representation));
   return mSettings.orientationBatchSamples != 0 ? mSettings.orientationBatchSamples : budget;
 }
 
@@ -243,6 +242,10 @@ size_t NodeApp::GetRawBatchCapacity() const {
 }
 
 void NodeApp::AppendOrientation(uint32_t aIndex, TimeUs aSampleTime, uint32_t aFlags) {
+  if (mSettings.representation == bsn_Representation_REPRESENTATION_QUATERNION_DELTA) {
+    AppendOrientationDelta(aIndex, aSampleTime, aFlags);
+    return;
+  }
   if (mOrientation.samples_count == 0) {
     mOrientation = bsn_OrientationBatch_init_zero;
     mOrientation.first_sample_index = aIndex;
@@ -283,6 +286,35 @@ void NodeApp::AppendOrientation(uint32_t aIndex, TimeUs aSampleTime, uint32_t aF
     ++mCounters.sendFailures;  // Cannot happen with the capacity check below; counted if it does.
   }
   if (app::GetSampleCount(mOrientation) >= GetOrientationBatchCapacity()) {
+    FlushOrientation();
+  }
+}
+
+// The delta coder decides when a batch is full (octets, residual range), so
+// a refused sample goes out first in the next batch.
+void NodeApp::AppendOrientationDelta(uint32_t aIndex, TimeUs aSampleTime, uint32_t aFlags) {
+  const Eigen::Quaternionf q = mFilters.Get(mSettings.algorithm).GetQuaternion().normalized();
+  const app::Quaternion sample{q.w(), q.x(), q.y(), q.z()};
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    if (mDelta.IsEmpty()) {
+      mDelta = app::DeltaBatchEncoder(GetOrientationBatchCapacity());
+      mDelta.Start(aIndex, mSamplePeriodUs, static_cast<uint32_t>(mClock.ToNetworkTime(aSampleTime)));
+      mOrientationAllFlags = aFlags;
+      mOrientationAnyFlags = 0;
+    }
+    const Error error = mDelta.Append(sample);
+    if (error == Error::kNone) {
+      mOrientationAllFlags &= aFlags;
+      mOrientationAnyFlags |= aFlags;
+      break;
+    }
+    if (error != Error::kNoBufs || attempt == 1) {
+      ++mCounters.sendFailures;  // A non-finite filter output: the sample is dropped, counted.
+      break;
+    }
+    FlushOrientation();
+  }
+  if (mDelta.GetSampleCount() >= GetOrientationBatchCapacity()) {
     FlushOrientation();
   }
 }
@@ -329,11 +361,20 @@ void NodeApp::FlushBatches() {
 }
 
 void NodeApp::FlushOrientation() {
+  const uint32_t flags = (mOrientationAllFlags & bsn_OrientationFlag_ORIENTATION_FLAG_CALIBRATED) |
+                         (mOrientationAnyFlags & ~static_cast<uint32_t>(bsn_OrientationFlag_ORIENTATION_FLAG_CALIBRATED));
+  if (!mDelta.IsEmpty()) {
+    mDelta.SetFlags(flags);
+    if (SendMessage(mDelta.GetBatch()) == Error::kNone) {
+      ++mCounters.orientationBatchesSent;
+    }
+    mDelta.Clear();
+    Poll();
+  }
   if (mOrientation.samples_count == 0) {
     return;
   }
-  mOrientation.flags = (mOrientationAllFlags & bsn_OrientationFlag_ORIENTATION_FLAG_CALIBRATED) |
-                       (mOrientationAnyFlags & ~static_cast<uint32_t>(bsn_OrientationFlag_ORIENTATION_FLAG_CALIBRATED));
+  mOrientation.flags = static_cast<uint8_t>(flags);
   if (SendMessage(mOrientation) == Error::kNone) {
     ++mCounters.orientationBatchesSent;
   }
@@ -354,6 +395,7 @@ void NodeApp::FlushRaw() {
 
 void NodeApp::ResetBatches() {
   mOrientation.samples_count = 0;
+  mDelta.Clear();
   mRaw.counts_count = 0;
 }
 

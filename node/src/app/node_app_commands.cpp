@@ -110,11 +110,11 @@ bsn_CommandStatus NodeApp::ExecuteSetStreamMode(int32_t aMode) {
 }
 
 bsn_CommandStatus NodeApp::ExecuteSetRepresentation(int32_t aRepresentation) {
-  if (app::ComponentsPerSample(aRepresentation) == 0) {
+  if (app::MaxOrientationSamples(aRepresentation) == 0) {
     return bsn_CommandStatus_COMMAND_STATUS_INVALID_ARGUMENT;
   }
   const bsn_Representation representation = static_cast<bsn_Representation>(aRepresentation);
-  if (mSettings.orientationBatchSamples > app::kMaxOrientationValues / app::ComponentsPerSample(aRepresentation)) {
+  if (mSettings.orientationBatchSamples > app::MaxOrientationSamples(aRepresentation)) {
     return bsn_CommandStatus_COMMAND_STATUS_INVALID_ARGUMENT;  // Configured batch no longer fits.
   }
   FlushOrientation();  // A batch has one representation.

@@ -29,6 +29,15 @@ constexpr size_t kMaxDeltaBatchSamples =
     sizeof(bsn_OrientationDeltaBatch{}.values) / sizeof(int16_t) / kDeltaValuesPerSample;
 static_assert(kMaxDeltaBatchSamples == 32, "bsn_profile.options: OrientationDeltaBatch.values max_count 96");
 
+// The most samples one orientation batch holds in aRepresentation (an
+// OrientationDeltaBatch for REPRESENTATION_QUATERNION_DELTA, else an
+// OrientationBatch); 0 for an unknown representation.
+constexpr size_t MaxOrientationSamples(int32_t aRepresentation) {
+  return aRepresentation == bsn_Representation_REPRESENTATION_QUATERNION_DELTA ? kMaxDeltaBatchSamples
+         : ComponentsPerSample(aRepresentation) == 0 ? 0
+                                                     : kMaxOrientationValues / ComponentsPerSample(aRepresentation);
+}
+
 // Worst-case encoded size, in octets, of a batch of aSamples samples: every
 // header field at its longest varint and every value at 2 octets (the
 // encoder never writes a longer one). Typical body motion needs about half.
@@ -54,7 +63,12 @@ class DeltaBatchEncoder {
   // kInvalidArgs for a zero or non-finite quaternion.
   [[nodiscard]] Error Append(const Quaternion& aQuaternion);
 
-  void SetFlags(uint32_t aFlags) { mBatch.flags = aFlags; }
+  // Empties the batch (the next sample needs a Start first).
+  void Clear() {
+    mCount = 0;
+    mBatch.values_count = 0;
+  }
+  void SetFlags(uint32_t aFlags) { mBatch.flags = static_cast<uint8_t>(aFlags); }
   size_t GetSampleCount() const { return mCount; }
   bool IsEmpty() const { return mCount == 0; }
   // Encoded size of the batch as it stands (flags included).

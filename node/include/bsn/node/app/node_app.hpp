@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "bsn/app/delta_batch.hpp"
 #include "bsn/app/messages.hpp"
 #include "bsn/node/app/node_interfaces.hpp"
 #include "bsn/node/app/sensor_source.hpp"
@@ -110,6 +111,7 @@ class NodeApp {
   Eigen::Vector3f ApplyCalibration(const Eigen::Vector3f& aRawMagUt) const;
   uint32_t SampleFlags(const SensorCounts& aCounts, const ImuSample& aSample);
   void AppendOrientation(uint32_t aIndex, TimeUs aSampleTime, uint32_t aFlags);
+  void AppendOrientationDelta(uint32_t aIndex, TimeUs aSampleTime, uint32_t aFlags);
   void AppendRaw(uint32_t aIndex, TimeUs aSampleTime, const SensorCounts& aCounts);
   void FlushBatches();
   void FlushOrientation();
@@ -171,6 +173,7 @@ class NodeApp {
   bool mHaveMag = false;
 
   bsn_OrientationBatch mOrientation = bsn_OrientationBatch_init_zero;
+  app::DeltaBatchEncoder mDelta;  // REPRESENTATION_QUATERNION_DELTA batches
   uint32_t mOrientationAllFlags = 0;  // AND over the batch (CALIBRATED)
   uint32_t mOrientationAnyFlags = 0;  // OR over the batch (disturbance, saturation)
   bsn_RawBatch mRaw = bsn_RawBatch_init_zero;
