@@ -8,5 +8,9 @@ bsn_core_library(bsn_mac_beacon
   network_clock.cpp
   gts_manager.cpp
   gts_device.cpp
+  bsn_schedule_payload.cpp
+  bsn_admission.cpp
+  bsn_stream_coordinator.cpp
+  bsn_stream_device.cpp
 )
 target_link_libraries(bsn_mac_beacon PUBLIC bsn_mac)

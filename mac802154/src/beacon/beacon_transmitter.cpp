@@ -57,6 +57,12 @@ Error BeaconTransmitter::BuildBeacon(TimeUs aSfdTime, uint8_t* aPsdu, uint8_t& a
     BSN_RETURN_IF_ERROR(stamp.WriteUint16Le(static_cast<uint16_t>(networkTime >> 32)));
     length = kBeaconTimestampLength;
   }
+  if (mContent != nullptr) {
+    uint8_t written = 0;
+    BSN_RETURN_IF_ERROR(
+        mContent->WriteBeaconPayload(MutableByteView(payload + length, kMaxBeaconPayloadLength - length), written));
+    length = static_cast<uint8_t>(length + written);
+  }
   if (length + mPayloadLength > kMaxBeaconPayloadLength) return Error::kNoBufs;
   for (uint8_t i = 0; i < mPayloadLength; ++i) payload[length + i] = mPayload[i];
   length = static_cast<uint8_t>(length + mPayloadLength);

@@ -19,6 +19,7 @@ namespace bsn::phy {
 namespace {
 constexpr TimeUs kBitUs = kByteUs / 8;  // 4 µs at 250 kbit/s
 constexpr uint64_t kErrorStream = 0xb17e5u;
+constexpr uint64_t kFrameErrorStream = 0xfe12u;
 
 int8_t ClampDbmToInt8(double aDbm) {
   if (!(aDbm > -128.0)) return -128;
@@ -129,7 +130,8 @@ Medium::Medium(Scheduler& aScheduler, uint64_t aSeed, const MediumConfig& aConfi
       mSeed(aSeed),
       mConfig(aConfig),
       mModel(std::make_unique<LogDistanceModel>(LogDistanceParams{}, aSeed)),
-      mErrorRng(aSeed, kErrorStream) {
+      mErrorRng(aSeed, kErrorStream),
+      mFerRng(aSeed, kFrameErrorStream) {
   mNodes.reserve(64);
   mSignals.reserve(16);
   mDeliverList.reserve(64);
@@ -157,6 +159,27 @@ void Medium::SetLinkPathLoss(uint32_t aNodeA, uint32_t aNodeB, double aLossDb) {
   }
   if (!found) mOverrides.push_back(Override{key, aLossDb});
   RefreshPowers();
+}
+
+void Medium::SetLinkFrameErrorRate(uint32_t aNodeA, uint32_t aNodeB, double aProbability) {
+  const uint64_t key = LinkKey(aNodeA, aNodeB);
+  for (FerOverride& entry : mFerOverrides) {
+    if (entry.key == key) {
+      entry.probability = aProbability;
+      return;
+    }
+  }
+  mFerOverrides.push_back(FerOverride{key, aProbability});
+}
+
+double Medium::FrameErrorRate(uint32_t aTx, uint32_t aRx) const {
+  if (!mFerOverrides.empty()) {
+    const uint64_t key = LinkKey(aTx, aRx);
+    for (const FerOverride& entry : mFerOverrides) {
+      if (entry.key == key) return entry.probability;
+    }
+  }
+  return mFrameErrorRate;
 }
 
 void Medium::ClearLinkPathLoss(uint32_t aNodeA, uint32_t aNodeB) {
@@ -496,7 +519,14 @@ void Medium::EndSignal(uint32_t aSignalId) {
   uint8_t psdu[kMaxPsduLength];
   for (const uint32_t node : deliveries) {
     if (node >= mNodes.size() || !mNodes[node].used || mNodes[node].radio == nullptr) continue;
-    const Reception& rx = mNodes[node].rx;
+    Reception& rx = mNodes[node].rx;
+    const double frameErrorRate = FrameErrorRate(rx.txNode, node);
+    if (frameErrorRate > 0.0 && rx.length > 0 && mFerRng.Bernoulli(frameErrorRate)) {
+      const uint32_t bit = mFerRng.Uniform(static_cast<uint32_t>(rx.length) * 8u);
+      rx.psdu[bit / 8] = static_cast<uint8_t>(rx.psdu[bit / 8] ^ (1u << (bit % 8)));
+      ++rx.bitErrors;
+      ++mCounters.injectedFrameErrors;
+    }
     RxTrace trace{};
     trace.signalId = aSignalId;
     trace.txNode = rx.txNode;

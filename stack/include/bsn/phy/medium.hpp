@@ -102,6 +102,7 @@ struct MediumCounters {
   uint64_t deliveredCorrupt = 0;   // ...of which had at least one bit error.
   uint64_t bitErrors = 0;
   uint64_t missed[8] = {};         // Indexed by RxOutcome (kDelivered unused).
+  uint64_t injectedFrameErrors = 0;  // Frames corrupted by the frame error rate.
 };
 
 class Medium {
@@ -122,6 +123,15 @@ class Medium {
   // Fixes the path loss of one link (both directions), overriding the model.
   void SetLinkPathLoss(uint32_t aNodeA, uint32_t aNodeB, double aLossDb);
   void ClearLinkPathLoss(uint32_t aNodeA, uint32_t aNodeB);
+  // Random frame loss independent of SINR (benchmarks, fault tests): a frame
+  // that would be delivered is, with this probability, delivered with one bit
+  // flipped, so the receiver's FCS check drops it (an ACK is never sent for
+  // it). Drawn from its own stream of the Medium's seed; 0 (the default)
+  // draws nothing, so runs without it are unchanged. A per-link rate (both
+  // directions) overrides the default.
+  void SetFrameErrorRate(double aProbability) { mFrameErrorRate = aProbability; }
+  void SetLinkFrameErrorRate(uint32_t aNodeA, uint32_t aNodeB, double aProbability);
+  double FrameErrorRate(uint32_t aTx, uint32_t aRx) const;
   // Path loss now in use between two registered nodes at a channel's centre.
   double PathLossDb(uint32_t aNodeA, uint32_t aNodeB, uint8_t aChannel) const;
 
@@ -193,6 +203,13 @@ class Medium {
     double lossDb;
   };
   std::vector<Override> mOverrides;
+  struct FerOverride {
+    uint64_t key;
+    double probability;
+  };
+  std::vector<FerOverride> mFerOverrides;
+  double mFrameErrorRate = 0.0;
+  Rng mFerRng;
   mutable std::vector<LossEntry> mLossCache;  // mNodes.size()^2, lazily filled
   mutable size_t mLossCacheStride = 0;
   std::vector<uint32_t> mDeliverList;

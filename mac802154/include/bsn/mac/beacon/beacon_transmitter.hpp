@@ -39,6 +39,13 @@ class BeaconContent {
 
  public:
   virtual void UpdateBeacon(BeaconFields& aFields) = 0;
+  // Octets that follow the timestamp in this beacon's payload (the BSN
+  // schedule does); the static payload of SetBeaconPayload comes after them.
+  virtual Error WriteBeaconPayload(MutableByteView aOut, uint8_t& aLength) {
+    (void)aOut;
+    aLength = 0;
+    return Error::kNone;
+  }
 };
 
 struct BeaconStartParams {

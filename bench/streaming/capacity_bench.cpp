@@ -1,0 +1,536 @@
+#include "capacity_bench.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+
+#include "bsn/mac/beacon/beacon_tracker.hpp"
+#include "bsn/mac/beacon/beacon_transmitter.hpp"
+#include "bsn/mac/beacon/bsn_stream_coordinator.hpp"
+#include "bsn/mac/beacon/bsn_stream_device.hpp"
+#include "bsn/mac/mac.hpp"
+#include "bsn/phy/medium.hpp"
+#include "bsn/phy/sim_radio.hpp"
+#include "bsn/stack/virtual_scheduler.hpp"
+
+namespace bsn::bench {
+namespace {
+
+using namespace bsn::mac;
+
+constexpr PanId kPan = 0x0b5e;
+constexpr uint8_t kChannel = 20;
+constexpr double kLinkLossDb = 60.0;  // every link: SINR errors negligible, the frame error rate dominates
+constexpr TimeUs kLatencyBoundUs = 100 * TimeUs{1000};
+constexpr double kDeliveryTarget = 0.999;
+constexpr TimeUs kNonbeaconBatchWindowUs = 50 * TimeUs{1000};  // nonbeacon: batch <= 50 ms of samples
+constexpr uint8_t kSecurityOctets = kBsnSecurityOverhead;
+
+// A node's sampling: sample k is acquired at phase + k * period (simulator truth).
+struct SampleClock {
+  TimeUs phase = 0;
+  TimeUs period = 0;
+  TimeUs At(uint32_t aIndex) const { return phase + static_cast<TimeUs>(aIndex) * period; }
+  // Samples acquired at or before aTime.
+  uint32_t CountAt(TimeUs aTime) const {
+    return aTime < phase ? 0u : static_cast<uint32_t>((aTime - phase) / period + 1);
+  }
+};
+
+uint8_t BatchOctets(const BatchSizeModel& aSize, uint32_t aCount) {
+  return static_cast<uint8_t>(aSize.headerOctets + aSize.firstOctets + (aCount - 1) * aSize.deltaOctets);
+}
+
+// MSDU of a batch: first index (4 octets), count, node; the rest filler to
+// the size model (the capacity depends on the size, not on the values).
+uint8_t WriteBatchMsdu(const BatchSizeModel& aSize, uint32_t aNode, uint32_t aFirst, uint32_t aCount, uint8_t aPad,
+                       uint8_t* aOut, size_t aRoom) {
+  const size_t length = static_cast<size_t>(BatchOctets(aSize, aCount)) + aPad;
+  if (length > aRoom || length < 6) return 0;
+  std::memset(aOut, 0, length);
+  std::memcpy(aOut, &aFirst, 4);
+  aOut[4] = static_cast<uint8_t>(aCount);
+  aOut[5] = static_cast<uint8_t>(aNode);
+  return static_cast<uint8_t>(length);
+}
+
+// What the coordinator side saw, per sample of the measured window.
+struct Tally {
+  TimeUs windowStart = 0;
+  TimeUs windowEnd = 0;
+  std::vector<SampleClock> clocks;
+  std::vector<std::vector<bool>> seen;
+  std::vector<TimeUs> latencies;
+  uint64_t duplicates = 0;
+
+  void Init(uint32_t aNodes, uint32_t aRateHz, TimeUs aEnd, Rng& aRng) {
+    const TimeUs period = kUsPerSecond / aRateHz;
+    for (uint32_t i = 0; i < aNodes; ++i) {
+      SampleClock clock;
+      clock.period = period;
+      clock.phase = static_cast<TimeUs>(aRng.Uniform(static_cast<uint32_t>(period)));
+      clocks.push_back(clock);
+      seen.emplace_back(clock.CountAt(aEnd) + 16, false);
+    }
+  }
+  void Deliver(ByteView aMsdu, TimeUs aNow) {
+    if (aMsdu.size < 6) return;
+    uint32_t first = 0;
+    std::memcpy(&first, aMsdu.data, 4);
+    const uint32_t count = aMsdu.data[4];
+    const uint32_t node = aMsdu.data[5];
+    if (node >= clocks.size()) return;
+    for (uint32_t i = first; i < first + count && i < seen[node].size(); ++i) {
+      const TimeUs at = clocks[node].At(i);
+      if (seen[node][i]) {
+        ++duplicates;
+        continue;
+      }
+      seen[node][i] = true;
+      if (at >= windowStart && at < windowEnd) latencies.push_back(aNow - at);
+    }
+  }
+  void Finish(CapacityRunResult& aResult) {
+    for (size_t node = 0; node < clocks.size(); ++node) {
+      for (uint32_t i = clocks[node].CountAt(windowStart - 1); i < clocks[node].CountAt(windowEnd - 1); ++i) ++aResult.samples;
+    }
+    aResult.delivered = latencies.size();
+    aResult.deliveryRatio = aResult.samples ? static_cast<double>(aResult.delivered) / static_cast<double>(aResult.samples) : 0;
+    if (!latencies.empty()) {
+      std::sort(latencies.begin(), latencies.end());
+      // p99 over the samples of the window, undelivered ones counting as infinite.
+      const size_t rank = static_cast<size_t>(std::ceil(0.99 * static_cast<double>(aResult.samples)));
+      aResult.p99LatencyMs = rank == 0 || rank > latencies.size()
+                                 ? INFINITY
+                                 : static_cast<double>(latencies[rank - 1]) / 1000.0;
+    }
+    aResult.duplicates = duplicates;
+  }
+};
+
+// Airtime of every frame that started inside the window.
+struct AirMeter : phy::MediumObserver {
+  TimeUs windowStart = 0, windowEnd = 0;
+  TimeUs busy = 0;
+  void HandleTxEnd(const phy::TxTrace& aTx, bool) override {
+    if (aTx.isFrame && aTx.start >= windowStart && aTx.start < windowEnd) busy += aTx.end - aTx.start;
+  }
+};
+
+// ---------------------------------------------------------------- bsn mode
+
+// Retransmission slots reserved per superframe: the expected resends (a lost
+// batch, or a lost beacon's ACK) of a full schedule with margin.
+uint8_t RetxSlotsFor(double aFrameErrorRate) { return aFrameErrorRate > 0.02 ? 4 : 2; }
+
+struct SchedulerClock : NetworkTimeSource {
+  TimeUs LocalTimeAt(TimeUs aSchedulerTime) const override { return aSchedulerTime; }
+};
+
+struct BsnCoordinatorNode : phy::RadioObserver, BsnStreamObserver {
+  BsnCoordinatorNode(VirtualScheduler& aScheduler, phy::Medium& aMedium, const BsnScheduleConfig& aConfig, Tally& aTally)
+      : scheduler(aScheduler),
+        radio(aMedium, phy::Position{0, 0, 0}),
+        beacons(aScheduler, radio, 0),
+        schedule(aScheduler, kPan, aConfig, *this),
+        tally(aTally) {
+    radio.SetObserver(this);
+    IgnoreError(radio.SetChannel(kChannel));
+    IgnoreError(radio.Receive());
+    beacons.SetTimeSource(&clock);
+    beacons.SetBeaconContent(&schedule);
+  }
+  void HandleTxDone(Error aStatus, TimeUs aSfdTime) override { (void)beacons.HandleTxDone(aStatus, aSfdTime); }
+  void HandleRxDone(const phy::RxFrame& aFrame) override { (void)schedule.HandleRxFrame(aFrame); }
+  void HandleCcaDone(bool) override {}
+  void HandleEnergyDetectDone(int8_t) override {}
+  void HandleBatch(uint8_t, ShortAddress, uint8_t, ByteView aMsdu) override { tally.Deliver(aMsdu, scheduler.Now()); }
+  void HandleBatchesLost(uint8_t, uint8_t, uint8_t) override {}  // counted as undelivered samples
+
+  VirtualScheduler& scheduler;
+  phy::SimRadio radio;
+  SchedulerClock clock;
+  BeaconTransmitter beacons;
+  BsnStreamCoordinator schedule;
+  Tally& tally;
+};
+
+struct BsnDeviceNode : phy::RadioObserver, BeaconTrackerObserver, BsnBatchSource {
+  BsnDeviceNode(VirtualScheduler& aScheduler, phy::Medium& aMedium, const phy::Position& aPosition, uint32_t aIndex,
+                const SampleClock& aClock, const BatchSizeModel& aSize, uint32_t aMaxPerBatch, uint8_t aBeaconOrder)
+      : radio(aMedium, aPosition),
+        tracker(aScheduler, *this),
+        device(aScheduler, radio, *this),
+        index(aIndex),
+        clock(aClock),
+        size(aSize),
+        maxPerBatch(aMaxPerBatch),
+        beaconOrder(aBeaconOrder) {
+    radio.SetObserver(this);
+    IgnoreError(radio.SetChannel(kChannel));
+    IgnoreError(radio.Receive());
+  }
+  void HandleTxDone(Error aStatus, TimeUs aSfdTime) override { (void)device.HandleTxDone(aStatus, aSfdTime); }
+  void HandleRxDone(const phy::RxFrame& aFrame) override { (void)tracker.HandleRxFrame(aFrame); }
+  void HandleCcaDone(bool) override {}
+  void HandleEnergyDetectDone(int8_t) override {}
+  void HandleBeaconNotify(const TrackedBeacon& aBeacon) override { device.HandleBeacon(aBeacon); }
+  void HandleSyncLoss(Status) override { tracker.Start(kPan, 0x0000, beaconOrder); }
+  void WriteBatch(TimeUs aCloseTime, MutableByteView aOut, uint8_t& aLength) override {
+    aLength = 0;
+    const uint32_t upTo = clock.CountAt(aCloseTime);
+    if (upTo <= next) return;
+    // A batch never holds more than one interval's samples; anything older
+    // (only before the first slot) is not offered.
+    if (upTo - next > maxPerBatch) next = upTo - maxPerBatch;
+    aLength = WriteBatchMsdu(size, index, next, upTo - next, 0, aOut.data, aOut.size);
+    if (aLength != 0) next = upTo;
+  }
+
+  phy::SimRadio radio;
+  BeaconTracker tracker;
+  BsnStreamDevice device;
+  uint32_t index;
+  SampleClock clock;
+  BatchSizeModel size;
+  uint32_t maxPerBatch;
+  uint8_t beaconOrder;
+  uint32_t next = 0;
+};
+
+BsnScheduleConfig BsnConfigFor(bool aSecured, double aFrameErrorRate) {
+  BsnScheduleConfig config;
+  config.secured = aSecured;
+  const char* retx = std::getenv("BSN_CAPACITY_RETX");
+  config.retxSlots = retx != nullptr ? static_cast<uint8_t>(std::atoi(retx)) : RetxSlotsFor(aFrameErrorRate);
+  return config;
+}
+
+BsnStreamRequest BsnRequestFor(const CapacityRun& aRun) {
+  BsnStreamRequest request;
+  request.rateHz = static_cast<uint16_t>(aRun.rateHz);
+  request.headerOctets = aRun.size.headerOctets;
+  request.firstSampleOctets = aRun.size.firstOctets;
+  request.sampleOctets = aRun.size.deltaOctets;
+  return request;
+}
+
+phy::Position BodyPosition(uint32_t aIndex, uint32_t aNodes) {
+  const double angle = 2.0 * 3.14159265358979 * aIndex / std::max<uint32_t>(aNodes, 1);
+  return phy::Position{1.0 + 0.3 * std::cos(angle), 0.3 * std::sin(angle), 0};
+}
+
+void LinkAll(phy::Medium& aMedium, const std::vector<uint32_t>& aIds) {
+  for (size_t i = 0; i < aIds.size(); ++i) {
+    for (size_t j = i + 1; j < aIds.size(); ++j) aMedium.SetLinkPathLoss(aIds[i], aIds[j], kLinkLossDb);
+  }
+}
+
+// What every run shares: the air with its frame error rate, the measured
+// window (samples acquired in it count) and a 1 s drain for the last
+// retransmissions.
+struct RunBase {
+  explicit RunBase(const CapacityRun& aRun)
+      : scheduler(aRun.seed),
+        medium(scheduler, aRun.seed),
+        windowStart(static_cast<TimeUs>(aRun.warmupSeconds * kUsPerSecond)),
+        windowEnd(windowStart + static_cast<TimeUs>(aRun.seconds * kUsPerSecond)),
+        end(windowEnd + kUsPerSecond) {
+    medium.SetFrameErrorRate(aRun.frameErrorRate);
+    medium.AddObserver(&air);
+    air.windowStart = windowStart;
+    air.windowEnd = windowEnd;
+    tally.windowStart = windowStart;
+    tally.windowEnd = windowEnd;
+    Rng phases = scheduler.CreateRng(77);
+    tally.Init(aRun.nodes, aRun.rateHz, end, phases);
+  }
+  void Finish(CapacityRunResult& aResult) {
+    tally.Finish(aResult);
+    aResult.channelUtilisation = static_cast<double>(air.busy) / static_cast<double>(windowEnd - windowStart);
+  }
+  VirtualScheduler scheduler;
+  phy::Medium medium;
+  AirMeter air;
+  Tally tally;
+  TimeUs windowStart, windowEnd, end;
+};
+
+CapacityRunResult RunBsn(const CapacityRun& aRun) {
+  CapacityRunResult result;
+  RunBase base(aRun);
+  VirtualScheduler& scheduler = base.scheduler;
+  phy::Medium& medium = base.medium;
+  Tally& tally = base.tally;
+
+  const BsnScheduleConfig config = BsnConfigFor(aRun.secured, aRun.frameErrorRate);
+  BsnCoordinatorNode coordinator(scheduler, medium, config, tally);
+  const BsnStreamRequest request = BsnRequestFor(aRun);
+  std::vector<std::unique_ptr<BsnDeviceNode>> devices;
+  std::vector<uint32_t> ids{coordinator.radio.NodeId()};
+  for (uint32_t i = 0; i < aRun.nodes; ++i) {
+    const BsnAdmission admission = coordinator.schedule.Admit(static_cast<ShortAddress>(0x0100 + i), request);
+    if (admission.status != BsnAdmissionStatus::kAdmitted) {
+      result.admitted = false;
+      result.admission = BsnAdmissionStatusToString(admission.status);
+      result.shortfallMs = static_cast<double>(admission.shortfallUs) / 1000.0;
+      return result;
+    }
+    devices.push_back(std::make_unique<BsnDeviceNode>(scheduler, medium, BodyPosition(i, aRun.nodes), i,
+                                                      tally.clocks[i], aRun.size, admission.samplesPerBatch,
+                                                      config.beaconOrder));
+    BsnDeviceConfig deviceConfig;
+    deviceConfig.panId = kPan;
+    deviceConfig.shortAddress = static_cast<ShortAddress>(0x0100 + i);
+    deviceConfig.stream = admission.stream;
+    devices.back()->device.Configure(deviceConfig);
+    devices.back()->tracker.Start(kPan, 0x0000, config.beaconOrder);
+    ids.push_back(devices.back()->radio.NodeId());
+  }
+  result.admission = "admitted";
+  LinkAll(medium, ids);
+  BeaconStartParams params;
+  params.panId = kPan;
+  params.beaconOrder = config.beaconOrder;
+  params.superframeOrder = config.superframeOrder;
+  params.finalCapSlot = config.finalCapSlot;
+  params.firstBeaconTime = 10 * TimeUs{1000};
+  if (coordinator.beacons.Start(params) != Error::kNone) {
+    result.admitted = false;
+    result.admission = "beacon_start_failed";
+    return result;
+  }
+  scheduler.RunUntil(base.end);
+  for (auto& device : devices) result.retransmissions += device->device.Counters().retransmitted;
+  base.Finish(result);
+  return result;
+}
+
+// ----------------------------------------------------------- nonbeacon mode
+
+struct NonbeaconCoordinatorUpper : MacUpper {
+  Tally* tally = nullptr;
+  Scheduler* scheduler = nullptr;
+  void HandleMcpsDataIndication(const McpsDataIndication& aIndication) override {
+    tally->Deliver(aIndication.msdu, scheduler->Now());
+  }
+};
+
+struct NonbeaconDevice : MacUpper {
+  NonbeaconDevice(VirtualScheduler& aScheduler, phy::Medium& aMedium, const phy::Position& aPosition, uint32_t aIndex,
+                  const SampleClock& aClock, const CapacityRun& aRun, uint32_t aPerFrame)
+      : radio(aMedium, aPosition),
+        mac(aScheduler, radio, aScheduler.CreateRng(1000 + aIndex), 0x00124b0000002000ULL + aIndex, *this),
+        timer(aScheduler, &Timer::Member<NonbeaconDevice, &NonbeaconDevice::Send>, this),
+        index(aIndex),
+        clock(aClock),
+        run(aRun),
+        perFrame(aPerFrame) {}
+  // The frame goes to the MAC when its last sample is acquired.
+  void Arm() { timer.StartAt(clock.At(next + perFrame - 1)); }
+  void Send() {
+    uint8_t msdu[kBsnMaxMsdu];
+    const uint8_t pad = run.secured ? kSecurityOctets : 0;
+    const uint8_t length = WriteBatchMsdu(run.size, index, next, perFrame, pad, msdu, sizeof(msdu));
+    next += perFrame;
+    McpsDataRequest request;
+    request.dst = MacAddress::Short(0x0000);
+    request.dstPanId = kPan;
+    request.msdu = ByteView(msdu, length);
+    request.msduHandle = static_cast<uint8_t>(next);
+    request.ackTx = true;
+    IgnoreError(mac.McpsDataRequest(request) == Status::kSuccess ? Error::kNone : Error::kNoBufs);
+    Arm();
+  }
+  phy::SimRadio radio;
+  Mac mac;
+  Timer timer;
+  uint32_t index;
+  SampleClock clock;
+  CapacityRun run;
+  uint32_t perFrame;
+  uint32_t next = 0;
+};
+
+uint32_t NonbeaconSamplesPerFrame(const CapacityRun& aRun) {
+  // As the node app does, as many samples as fit in the frame, but at most
+  // 50 ms of them so the latency bound stays reachable.
+  const uint32_t byTime = std::max<uint32_t>(1, static_cast<uint32_t>(aRun.rateHz * kNonbeaconBatchWindowUs / kUsPerSecond));
+  uint32_t fit = 1;
+  // Nonbeacon data frame MHR with destination: 11 octets incl. FCS.
+  while (fit < byTime && BatchOctets(aRun.size, fit + 1) + (aRun.secured ? kSecurityOctets : 0) + 11 <= 127) ++fit;
+  return fit;
+}
+
+CapacityRunResult RunNonbeacon(const CapacityRun& aRun) {
+  CapacityRunResult result;
+  RunBase base(aRun);
+  VirtualScheduler& scheduler = base.scheduler;
+  phy::Medium& medium = base.medium;
+  Tally& tally = base.tally;
+
+  NonbeaconCoordinatorUpper upper;
+  upper.tally = &tally;
+  upper.scheduler = &scheduler;
+  phy::SimRadio coordinatorRadio(medium, phy::Position{0, 0, 0});
+  Mac coordinator(scheduler, coordinatorRadio, scheduler.CreateRng(1), 0x00124b0000000001ULL, upper);
+  IgnoreError(coordinator.MlmeSet(PibAttribute::kShortAddress, 0x0000) == Status::kSuccess ? Error::kNone : Error::kFailed);
+  IgnoreError(coordinator.MlmeStartRequest(kPan, kChannel) == Status::kSuccess ? Error::kNone : Error::kFailed);
+  std::vector<uint32_t> ids{coordinatorRadio.NodeId()};
+  std::vector<std::unique_ptr<NonbeaconDevice>> devices;
+  const uint32_t perFrame = NonbeaconSamplesPerFrame(aRun);
+  for (uint32_t i = 0; i < aRun.nodes; ++i) {
+    devices.push_back(std::make_unique<NonbeaconDevice>(scheduler, medium, BodyPosition(i, aRun.nodes), i,
+                                                        tally.clocks[i], aRun, perFrame));
+    NonbeaconDevice& d = *devices.back();
+    IgnoreError(d.radio.SetChannel(kChannel));
+    IgnoreError(d.mac.MlmeSet(PibAttribute::kPanId, kPan) == Status::kSuccess ? Error::kNone : Error::kFailed);
+    IgnoreError(d.mac.MlmeSet(PibAttribute::kShortAddress, 0x0100 + i) == Status::kSuccess ? Error::kNone : Error::kFailed);
+    d.Arm();
+    ids.push_back(d.radio.NodeId());
+  }
+  LinkAll(medium, ids);
+  scheduler.RunUntil(base.end);
+  for (auto& d : devices) result.retransmissions += d->mac.Counters().txRetries;
+  base.Finish(result);
+  return result;
+}
+
+uint32_t BsnAdmissionLimit(const CapacityRun& aRun) {
+  BsnSchedulePlan plan(BsnConfigFor(aRun.secured, aRun.frameErrorRate));
+  const BsnStreamRequest request = BsnRequestFor(aRun);
+  uint32_t admitted = 0;
+  while (admitted < kBsnMaxStreams &&
+         plan.Admit(static_cast<ShortAddress>(0x0100 + admitted), request).status == BsnAdmissionStatus::kAdmitted) {
+    ++admitted;
+  }
+  return admitted;
+}
+
+}  // namespace
+
+const char* StreamMacModeName(StreamMacMode aMode) {
+  switch (aMode) {
+    case StreamMacMode::kNonbeacon: return "nonbeacon";
+    case StreamMacMode::kBsn: return "bsn";
+  }
+  return "unknown";
+}
+
+CapacityRunResult RunCapacity(const CapacityRun& aRun) {
+  return aRun.mode == StreamMacMode::kBsn ? RunBsn(aRun) : RunNonbeacon(aRun);
+}
+
+bool MeetsTarget(const CapacityRunResult& aResult) {
+  return aResult.admitted && aResult.samples > 0 && aResult.deliveryRatio >= kDeliveryTarget &&
+         aResult.p99LatencyMs <= static_cast<double>(kLatencyBoundUs) / 1000.0;
+}
+
+CapacityPoint FindCapacity(StreamMacMode aMode, uint32_t aRateHz, double aFrameErrorRate, bool aSecured,
+                           const CapacityRun& aBase, uint32_t aUpper) {
+  CapacityRun run = aBase;
+  run.mode = aMode;
+  run.rateHz = aRateHz;
+  run.frameErrorRate = aFrameErrorRate;
+  run.secured = aSecured;
+  CapacityPoint point{aMode, aRateHz, aFrameErrorRate, aSecured, 0, CapacityRunResult{}, 0};
+  uint32_t upper = aUpper;
+  if (aMode == StreamMacMode::kBsn) upper = std::min(upper, BsnAdmissionLimit(run));
+  // Invariant: lo passes (0 trivially), hi fails.
+  uint32_t lo = 0;
+  uint32_t hi = upper + 1;
+  // Try the top first: the schedule usually carries all it admits.
+  uint32_t probe = upper;
+  while (hi - lo > 1) {
+    run.nodes = probe;
+    const CapacityRunResult result = RunCapacity(run);
+    ++point.runs;
+    if (MeetsTarget(result)) {
+      lo = probe;
+      point.maxNodes = probe;
+      point.atMax = result;
+    } else {
+      hi = probe;
+    }
+    probe = lo + (hi - lo) / 2;
+  }
+  return point;
+}
+
+namespace {
+
+void PrintAssumptions(const CapacityBenchOptions& aOptions, std::ostream& aOut) {
+  const BatchSizeModel size;
+  const BsnScheduleConfig config;
+  char line[2048];
+  std::snprintf(line, sizeof(line),
+                "# assumptions: one channel (2.4 GHz O-QPSK), all links 60 dB path loss (SINR errors negligible), random\n"
+                "#   frame loss at the stated frame error rate on every frame (beacons and ACKs included), seed %llu;\n"
+                "#   orientation batch of n samples = %u + %u + (n-1)*%u octets (size model: header, first quaternion,\n"
+                "#   delta-coded further samples); secured = +%u octets per frame (aux header key id mode 1 + MIC-32);\n"
+                "#   %.0f s warm-up, samples acquired in the next %.0f s counted, 1 s drain; target >= 99.9 %% delivered\n"
+                "#   once and p99 latency (acquisition to coordinator MAC) <= 100 ms, bisection on the node count.\n"
+                "#   nonbeacon: bsn::mac::Mac unslotted CSMA-CA, ACK + 3 retries, default PIB, <= 50 ms of samples per frame.\n"
+                "#   bsn: BO %u (BI %.2f ms), SO %u, CAP to slot %u, %u retransmission slots, guard %lld us, one data slot\n"
+                "#   per node per BI, group ACK in the next beacon, ring of %u batches; count limited by admission.\n"
+                "#   gts (standard GTS, <= 7 nodes) is not in this bench (see docs/streaming.md).\n",
+                static_cast<unsigned long long>(aOptions.seed), size.headerOctets, size.firstOctets, size.deltaOctets,
+                kBsnSecurityOverhead, 2.0, aOptions.seconds, config.beaconOrder,
+                static_cast<double>(kBaseSuperframeUs << config.beaconOrder) / 1000.0, config.superframeOrder,
+                config.finalCapSlot, config.retxSlots, static_cast<long long>(config.guardUs), kBsnRingDepth);
+  aOut << line;
+}
+
+}  // namespace
+
+int PrintCapacityBench(const CapacityBenchOptions& aOptions, bool aJson, std::ostream& aOut) {
+  std::vector<CapacityPoint> points;
+  CapacityRun base;
+  base.seconds = aOptions.seconds;
+  base.seed = aOptions.seed;
+  std::vector<bool> securedModes{false};
+  if (aOptions.secured) securedModes.push_back(true);
+  for (const StreamMacMode mode : aOptions.modes) {
+    for (const bool secured : securedModes) {
+      for (const double fer : aOptions.frameErrorRates) {
+        for (const uint32_t rate : aOptions.rates) {
+          points.push_back(FindCapacity(mode, rate, fer, secured, base, mode == StreamMacMode::kBsn ? 64 : 48));
+        }
+      }
+    }
+  }
+  char line[512];
+  if (aJson) {
+    aOut << "[";
+    for (size_t i = 0; i < points.size(); ++i) {
+      const CapacityPoint& p = points[i];
+      std::snprintf(line, sizeof(line),
+                    "%s\n  {\"mac_mode\": \"%s\", \"rate_hz\": %u, \"frame_error_rate\": %.3f, \"secured\": %s, "
+                    "\"max_nodes\": %u, \"delivery_ratio\": %.5f, \"p99_latency_ms\": %.2f, \"channel_utilisation\": %.4f, "
+                    "\"virtual_seconds\": %.1f, \"runs\": %u}",
+                    i == 0 ? "" : ",", StreamMacModeName(p.mode), p.rateHz, p.frameErrorRate, p.secured ? "true" : "false",
+                    p.maxNodes, p.atMax.deliveryRatio, std::isfinite(p.atMax.p99LatencyMs) ? p.atMax.p99LatencyMs : -1.0,
+                    p.atMax.channelUtilisation, aOptions.seconds, p.runs);
+      aOut << line;
+    }
+    aOut << "\n]\n";
+    return 0;
+  }
+  aOut << "Streaming capacity on one channel (issue 9)\n";
+  PrintAssumptions(aOptions, aOut);
+  aOut << "\n| mac_mode | secured | rate Hz | frame error | max nodes | delivery | p99 latency ms | channel util | retransmissions | runs |\n"
+          "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const CapacityPoint& p : points) {
+    std::snprintf(line, sizeof(line), "| %s | %s | %u | %.0f %% | %u | %.3f %% | %.1f | %.1f %% | %llu | %u |\n",
+                  StreamMacModeName(p.mode), p.secured ? "yes" : "no", p.rateHz, p.frameErrorRate * 100.0, p.maxNodes,
+                  p.atMax.deliveryRatio * 100.0, p.atMax.p99LatencyMs, p.atMax.channelUtilisation * 100.0,
+                  static_cast<unsigned long long>(p.atMax.retransmissions), p.runs);
+    aOut << line;
+  }
+  return 0;
+}
+
+}  // namespace bsn::bench

@@ -1,0 +1,81 @@
+// bench/streaming: streaming capacity on one channel (issue 9, `bsn bench
+// capacity`): for each MAC mode, sample rate and frame error rate, the
+// largest node count with >= 99.9 % of samples delivered and p99 latency
+// (acquisition to coordinator) <= 100 ms, found by bisection over packet-level
+// runs in virtual time.
+#pragma once
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace bsn::bench {
+
+enum class StreamMacMode : uint8_t { kNonbeacon, kBsn };
+const char* StreamMacModeName(StreamMacMode aMode);
+
+// Octets of an orientation batch of n samples: header + first + (n - 1) * delta.
+struct BatchSizeModel {
+  uint8_t headerOctets = 6;   // stream, sequence, first-sample time
+  uint8_t firstOctets = 8;    // first quaternion, 4 x int16
+  uint8_t deltaOctets = 4;    // each further sample, delta coded
+};
+
+struct CapacityRun {
+  StreamMacMode mode = StreamMacMode::kBsn;
+  uint32_t rateHz = 100;
+  double frameErrorRate = 0.01;
+  uint32_t nodes = 24;
+  bool secured = false;
+  double warmupSeconds = 2.0;
+  double seconds = 6.0;  // measured window (samples acquired in it)
+  uint64_t seed = 1;
+  BatchSizeModel size;
+};
+
+struct CapacityRunResult {
+  bool admitted = true;         // bsn: every node admitted
+  std::string admission;        // bsn: status of the first refusal
+  double shortfallMs = 0;       // bsn: shortfall of that refusal
+  uint64_t samples = 0;         // acquired in the window
+  uint64_t delivered = 0;       // ...delivered (once) by the end of the drain
+  double deliveryRatio = 0;
+  double p99LatencyMs = 0;
+  double channelUtilisation = 0;  // frames on air / time, window only
+  uint64_t retransmissions = 0;
+  uint64_t duplicates = 0;
+};
+
+CapacityRunResult RunCapacity(const CapacityRun& aRun);
+bool MeetsTarget(const CapacityRunResult& aResult);
+
+struct CapacityPoint {
+  StreamMacMode mode;
+  uint32_t rateHz;
+  double frameErrorRate;
+  bool secured;
+  uint32_t maxNodes;
+  CapacityRunResult atMax;  // the run at maxNodes (zeros when 0)
+  uint32_t runs;
+};
+
+// Bisection on the node count in [1, aUpper]; runs at the same seed.
+CapacityPoint FindCapacity(StreamMacMode aMode, uint32_t aRateHz, double aFrameErrorRate, bool aSecured,
+                           const CapacityRun& aBase, uint32_t aUpper);
+
+struct CapacityBenchOptions {
+  std::vector<uint32_t> rates{25, 50, 60, 100, 200};
+  std::vector<double> frameErrorRates{0.01, 0.05};
+  std::vector<StreamMacMode> modes{StreamMacMode::kNonbeacon, StreamMacMode::kBsn};
+  bool secured = true;    // also report secured (bsn and nonbeacon)
+  double seconds = 6.0;
+  uint64_t seed = 1;
+};
+
+// Table with assumptions, or a JSON array of {mac_mode, rate_hz,
+// frame_error_rate, max_nodes, delivery_ratio, p99_latency_ms,
+// channel_utilisation, secured, ...}. Returns 0.
+int PrintCapacityBench(const CapacityBenchOptions& aOptions, bool aJson, std::ostream& aOut);
+
+}  // namespace bsn::bench

@@ -1,0 +1,58 @@
+// Standalone runner: bench_streaming_capacity [--json] [--seconds S] [--seed N]
+//                    [--rate HZ --fer P --mode bsn|nonbeacon --nodes N]  (one run)
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <string>
+
+#include "capacity_bench.hpp"
+
+int main(int aArgc, char** aArgv) {
+  bsn::bench::CapacityBenchOptions options;
+  bsn::bench::CapacityRun one;
+  bool json = false;
+  bool single = false;
+  for (int i = 1; i < aArgc; ++i) {
+    const std::string arg = aArgv[i];
+    const bool hasValue = i + 1 < aArgc;
+    if (arg == "--json") {
+      json = true;
+    } else if (arg == "--seconds" && hasValue) {
+      options.seconds = std::atof(aArgv[++i]);
+      one.seconds = options.seconds;
+    } else if (arg == "--seed" && hasValue) {
+      options.seed = std::strtoull(aArgv[++i], nullptr, 10);
+      one.seed = options.seed;
+    } else if (arg == "--rate" && hasValue) {
+      one.rateHz = static_cast<uint32_t>(std::atoi(aArgv[++i]));
+      single = true;
+    } else if (arg == "--fer" && hasValue) {
+      one.frameErrorRate = std::atof(aArgv[++i]);
+    } else if (arg == "--nodes" && hasValue) {
+      one.nodes = static_cast<uint32_t>(std::atoi(aArgv[++i]));
+      single = true;
+    } else if (arg == "--secured") {
+      one.secured = true;
+    } else if (arg == "--mode" && hasValue) {
+      const std::string mode = aArgv[++i];
+      one.mode = mode == "nonbeacon" ? bsn::bench::StreamMacMode::kNonbeacon : bsn::bench::StreamMacMode::kBsn;
+    } else {
+      std::cerr << "usage: bench_streaming_capacity [--json] [--seconds S] [--seed N] [--mode M --rate HZ --fer P --nodes N [--secured]]\n";
+      return 2;
+    }
+  }
+  if (options.seconds <= 0 || one.rateHz == 0) {
+    std::cerr << "bench_streaming_capacity: --seconds and --rate must be positive\n";
+    return 2;
+  }
+  if (single) {
+    const bsn::bench::CapacityRunResult r = bsn::bench::RunCapacity(one);
+    std::cout << bsn::bench::StreamMacModeName(one.mode) << " nodes " << one.nodes << " rate " << one.rateHz << " fer "
+              << one.frameErrorRate << (one.secured ? " secured" : "") << ": admission " << r.admission << " shortfall "
+              << r.shortfallMs << " ms, samples " << r.samples << " delivered " << r.delivered << " ratio "
+              << r.deliveryRatio << " p99 " << r.p99LatencyMs << " ms util " << r.channelUtilisation << " retx "
+              << r.retransmissions << " dup " << r.duplicates << (bsn::bench::MeetsTarget(r) ? " PASS" : " FAIL") << "\n";
+    return 0;
+  }
+  return bsn::bench::PrintCapacityBench(options, json, std::cout);
+}

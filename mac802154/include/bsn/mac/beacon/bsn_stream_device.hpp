@@ -1,0 +1,121 @@
+// Device side of the BSN streaming schedule: at its data slot in every beacon
+// interval the node closes a batch (the samples acquired since the last one,
+// from its BsnBatchSource), keeps it in a ring of kBsnRingDepth until a
+// beacon's group ACK covers it, and sends it with its SHR on the slot start
+// (no CSMA, no per-frame ACK). Unacknowledged batches go out, oldest first,
+// in the retransmission slots the coordinator grants. Without the
+// superframe's beacon it still closes the batch at the predicted slot time
+// (one interval after the last) and sends it there while fewer than
+// aMaxLostBeacons beacons are missed (silent after that); what the lost
+// beacon would have acknowledged stays in the ring and is sent again, and
+// the coordinator drops any copy it already has.
+#pragma once
+
+#include <cstdint>
+
+#include "bsn/mac/beacon/beacon_tracker.hpp"
+#include "bsn/mac/beacon/bsn_admission.hpp"
+#include "bsn/mac/beacon/bsn_schedule_payload.hpp"
+#include "bsn/mac/mac_address.hpp"
+#include "bsn/phy/radio.hpp"
+#include "bsn/stack/bytes.hpp"
+#include "bsn/stack/scheduler.hpp"
+
+namespace bsn::mac {
+
+class BsnBatchSource {
+ protected:
+  ~BsnBatchSource() = default;  // never deleted through the interface: no heap in the core
+
+ public:
+  // Writes the batch of everything acquired up to aCloseTime (scheduler
+  // time) into aOut; aLength = 0 when there is nothing to send.
+  virtual void WriteBatch(TimeUs aCloseTime, MutableByteView aOut, uint8_t& aLength) = 0;
+};
+
+struct BsnDeviceConfig {
+  PanId panId = 0xffff;
+  ShortAddress shortAddress = 0xffff;
+  uint8_t stream = kBsnNoOwner;  // from the admission
+  // Pads every frame by kBsnSecurityOverhead octets when the schedule says
+  // frames are secured (the airtime of the auxiliary header and MIC; the
+  // CCM* transform itself belongs to the MAC security step).
+  bool padForSecurity = true;
+};
+
+struct BsnDeviceCounters {
+  uint32_t batches = 0;        // closed
+  uint32_t sent = 0;           // frames put on air in data slots
+  uint32_t retransmitted = 0;  // frames put on air in retransmission slots
+  uint32_t acked = 0;          // batches released by a group ACK
+  uint32_t overflow = 0;       // oldest batch dropped from a full ring
+  uint32_t predictedSlots = 0; // sent in the data slot predicted from the last beacon (this one missed)
+  uint32_t silentSlots = 0;    // batches closed without sending (too many beacons missed)
+  uint32_t malformedSchedules = 0;
+};
+
+class BsnStreamDevice {
+ public:
+  BsnStreamDevice(Scheduler& aScheduler, phy::Radio& aRadio, BsnBatchSource& aSource);
+
+  void Configure(const BsnDeviceConfig& aConfig);
+  // Forwarded from the tracker's HandleBeaconNotify.
+  void HandleBeacon(const TrackedBeacon& aBeacon);
+  // Forwarded by the radio's owner; true when it was this stream's frame.
+  bool HandleTxDone(Error aStatus, TimeUs aSfdTime);
+  // Stops sending and predicting; the ring is kept.
+  void Stop();
+
+  uint8_t Unacknowledged() const { return mRingCount; }
+  uint8_t NextSequence() const { return mNextSequence; }
+  const BsnDeviceCounters& Counters() const { return mCounters; }
+
+ private:
+  enum class Action : uint8_t { kRetransmit, kData, kPredicted };
+  struct Planned {
+    TimeUs shr;
+    Action action;
+    uint8_t slot;
+  };
+  struct Batch {
+    uint8_t sequence = 0;
+    uint8_t length = 0;
+    bool sentThisSuperframe = false;
+    uint8_t msdu[kBsnMaxMsdu] = {};
+  };
+  struct SentRecord {
+    uint8_t slot;
+    uint8_t sequence;
+  };
+  static constexpr uint8_t kMaxPlanned = 1 + kBsnMaxRetxSlots;
+
+  void HandleTimer();
+  void ArmNext();
+  void CloseBatch(TimeUs aSlotTime);
+  void ReleaseAcked(const BsnSchedule& aSchedule);
+  void RemoveFromRing(uint8_t aIndex);
+  bool Transmit(const Batch& aBatch, uint8_t aSlot, bool aRetransmission);
+
+  Scheduler& mScheduler;
+  phy::Radio& mRadio;
+  BsnBatchSource& mSource;
+  BsnDeviceConfig mConfig;
+  Timer mTimer;
+  Planned mPlanned[kMaxPlanned] = {};
+  uint8_t mPlannedCount = 0;
+  uint8_t mPlannedNext = 0;
+  bool mSecured = false;
+  TimeUs mBeaconIntervalUs = 0;
+  bool mHaveBsn = false;
+  uint8_t mLastBsn = 0;       // of the current superframe (predicted after a missed beacon)
+  uint8_t mPredicted = 0;     // superframes in a row without their beacon
+  SentRecord mSent[kMaxPlanned] = {};
+  uint8_t mSentCount = 0;
+  Batch mRing[kBsnRingDepth];  // oldest first
+  uint8_t mRingCount = 0;
+  uint8_t mNextSequence = 0;
+  bool mInFlight = false;
+  BsnDeviceCounters mCounters;
+};
+
+}  // namespace bsn::mac

@@ -1,0 +1,216 @@
+#include "bsn/mac/beacon/bsn_stream_coordinator.hpp"
+
+#include <cstring>
+
+#include "bsn/mac/frame.hpp"
+#include "bsn/phy/phy_constants.hpp"
+
+namespace bsn::mac {
+namespace {
+
+constexpr TimeUs kSfdAfterShrStartUs = phy::kShrLength * phy::kByteUs;  // preamble + SFD
+// A frame whose SHR starts this close before its slot still counts as in it
+// (the sender's timer and clock may be a little early).
+constexpr TimeUs kSlotToleranceUs = 32;
+
+uint8_t SequenceDistance(uint8_t aFrom, uint8_t aTo) { return static_cast<uint8_t>(aTo - aFrom); }
+
+}  // namespace
+
+BsnStreamCoordinator::BsnStreamCoordinator(Scheduler& aScheduler, PanId aPanId, const BsnScheduleConfig& aConfig,
+                                           BsnStreamObserver& aObserver)
+    : mScheduler(aScheduler), mPanId(aPanId), mObserver(aObserver), mPlan(aConfig) {}
+
+BsnAdmission BsnStreamCoordinator::Admit(ShortAddress aAddress, const BsnStreamRequest& aRequest) {
+  const BsnAdmission result = mPlan.Admit(aAddress, aRequest);
+  if (result.status == BsnAdmissionStatus::kAdmitted) mStreams[result.stream] = StreamState{};
+  return result;
+}
+
+Error BsnStreamCoordinator::Release(ShortAddress aAddress) {
+  const uint8_t stream = mPlan.StreamOf(aAddress);
+  BSN_RETURN_IF_ERROR(mPlan.Release(aAddress));
+  for (Held& held : mHeld) {
+    if (held.used && held.stream == stream) held.used = false;
+  }
+  mStreams[stream] = StreamState{};
+  return Error::kNone;
+}
+
+uint8_t BsnStreamCoordinator::SlotAt(TimeUs aShrStart) const {
+  if (mCurrentBeaconShr == kTimeNever || mCurrent.slotLengthUnits == 0) return kBsnNoOwner;
+  const TimeUs offset = aShrStart - mCurrentBeaconShr - mCurrent.SlotOffsetUs(0) + kSlotToleranceUs;
+  if (offset < 0) return kBsnNoOwner;
+  const TimeUs slot = offset / mCurrent.SlotLengthUs();
+  return slot < mCurrent.SlotCount() ? static_cast<uint8_t>(slot) : kBsnNoOwner;
+}
+
+bool BsnStreamCoordinator::HandleRxFrame(const phy::RxFrame& aFrame) {
+  Frame frame;
+  const Error error = ParseFrame(ByteView(aFrame.psdu, aFrame.length), frame);
+  if (!frame.IsData() || !frame.dst.IsNone() || !frame.src.IsShort()) return false;
+  if (error == Error::kBadFcs) {
+    ++mCounters.badFcs;
+    return true;
+  }
+  if (error != Error::kNone || frame.EffectiveSrcPanId() != mPanId) return false;
+  const uint8_t stream = mPlan.StreamOf(frame.src.shortAddress);
+  if (stream == kBsnNoOwner) {
+    ++mCounters.unknownSource;
+    return true;
+  }
+  ++mCounters.frames;
+  const uint8_t slot = SlotAt(aFrame.sfdTime - kSfdAfterShrStartUs);
+  if (slot == kBsnNoOwner || mCurrent.OwnerOf(slot) != stream) {
+    ++mCounters.outOfSlot;
+  } else {
+    mReceived[slot / 8] = static_cast<uint8_t>(mReceived[slot / 8] | 1u << (slot % 8));
+    if (slot >= mCurrent.retxSlots) mStreams[stream].dataSeen = true;
+  }
+  mStreams[stream].pending = frame.framePending;
+  ByteView msdu = frame.payload;
+  // A secured schedule's frames carry the security overhead at the end
+  // (see BsnDeviceConfig::padForSecurity).
+  if (mCurrent.secured && msdu.size >= kBsnSecurityOverhead) msdu.size -= kBsnSecurityOverhead;
+  Accept(stream, frame.sequence, msdu);
+  return true;
+}
+
+BsnStreamCoordinator::Held* BsnStreamCoordinator::FindHeld(uint8_t aStream, uint8_t aSequence) {
+  for (Held& held : mHeld) {
+    if (held.used && held.stream == aStream && held.sequence == aSequence) return &held;
+  }
+  return nullptr;
+}
+
+void BsnStreamCoordinator::DeliverHeld(uint8_t aStream) {
+  StreamState& state = mStreams[aStream];
+  for (Held* held = FindHeld(aStream, state.nextSequence); held != nullptr;
+       held = FindHeld(aStream, state.nextSequence)) {
+    held->used = false;
+    ++state.nextSequence;
+    ++mCounters.delivered;
+    mObserver.HandleBatch(aStream, mPlan.AddressOf(aStream), held->sequence, ByteView(held->msdu, held->length));
+  }
+}
+
+void BsnStreamCoordinator::SkipTo(uint8_t aStream, uint8_t aSequence) {
+  StreamState& state = mStreams[aStream];
+  // Held batches delivered on the way may carry nextSequence past aSequence.
+  while (state.nextSequence != aSequence && SequenceDistance(state.nextSequence, aSequence) < 128) {
+    if (FindHeld(aStream, state.nextSequence) != nullptr) {
+      DeliverHeld(aStream);
+      continue;
+    }
+    // Report the run of missing batches in one call.
+    const uint8_t first = state.nextSequence;
+    uint8_t count = 0;
+    while (state.nextSequence != aSequence && FindHeld(aStream, state.nextSequence) == nullptr) {
+      ++state.nextSequence;
+      ++count;
+    }
+    mCounters.lost += count;
+    mObserver.HandleBatchesLost(aStream, first, count);
+  }
+}
+
+void BsnStreamCoordinator::Accept(uint8_t aStream, uint8_t aSequence, ByteView aMsdu) {
+  StreamState& state = mStreams[aStream];
+  if (!state.started) {
+    state.started = true;
+    state.nextSequence = aSequence;
+  }
+  const uint8_t ahead = SequenceDistance(state.nextSequence, aSequence);
+  if (ahead >= 128 || FindHeld(aStream, aSequence) != nullptr) {
+    ++mCounters.duplicates;  // already delivered (behind) or already held
+    return;
+  }
+  // The node keeps kBsnRingDepth batches: anything that far behind this one
+  // is gone for good.
+  if (ahead >= kBsnRingDepth) SkipTo(aStream, static_cast<uint8_t>(aSequence - (kBsnRingDepth - 1)));
+  if (state.nextSequence == aSequence) {
+    ++state.nextSequence;
+    ++mCounters.delivered;
+    mObserver.HandleBatch(aStream, mPlan.AddressOf(aStream), aSequence, aMsdu);
+    DeliverHeld(aStream);
+    return;
+  }
+  Held* slot = nullptr;
+  for (Held& held : mHeld) {
+    if (!held.used) {
+      slot = &held;
+      break;
+    }
+  }
+  if (slot == nullptr || aMsdu.size > kBsnMaxMsdu) {
+    // No room to wait for the gap: give up on it.
+    SkipTo(aStream, aSequence);
+    ++state.nextSequence;
+    ++mCounters.delivered;
+    mObserver.HandleBatch(aStream, mPlan.AddressOf(aStream), aSequence, aMsdu);
+    DeliverHeld(aStream);
+    return;
+  }
+  slot->used = true;
+  slot->stream = aStream;
+  slot->sequence = aSequence;
+  slot->length = static_cast<uint8_t>(aMsdu.size);
+  slot->received = mScheduler.Now();
+  std::memcpy(slot->msdu, aMsdu.data, aMsdu.size);
+  ++mCounters.reordered;
+}
+
+void BsnStreamCoordinator::FlushStale(TimeUs aNow) {
+  // A gap the node would have filled by now (it retries from a ring of
+  // kBsnRingDepth batches, one new batch per interval) is given up.
+  const TimeUs limit = static_cast<TimeUs>(kBsnRingDepth + 1) * mPlan.Timing().BeaconIntervalUs();
+  for (Held& held : mHeld) {
+    if (!held.used || aNow - held.received <= limit) continue;
+    const uint8_t stream = held.stream;
+    SkipTo(stream, held.sequence);
+    DeliverHeld(stream);
+  }
+}
+
+void BsnStreamCoordinator::AssignRetransmissions(BsnSchedule& aNext) {
+  for (uint8_t i = 0; i < aNext.retxSlots; ++i) aNext.retxOwner[i] = kBsnNoOwner;
+  uint8_t assigned = 0;
+  // Two passes round robin from the cursor: first nodes whose data slot came
+  // up empty (their batch is surely still unacknowledged) or that flagged
+  // more pending, then second slots for those that flagged pending.
+  for (int pass = 0; pass < 2 && assigned < aNext.retxSlots; ++pass) {
+    for (uint8_t k = 0; k < kBsnMaxStreams && assigned < aNext.retxSlots; ++k) {
+      const uint8_t stream = static_cast<uint8_t>((mRetxCursor + k) % kBsnMaxStreams);
+      if (!mPlan.IsAdmitted(stream) || !mStreams[stream].started) continue;
+      const StreamState& state = mStreams[stream];
+      const bool wants = pass == 0 ? (!state.dataSeen || state.pending) : state.pending;
+      if (!wants) continue;
+      aNext.retxOwner[assigned++] = stream;
+      ++mCounters.retxGranted;
+    }
+  }
+  mRetxCursor = static_cast<uint8_t>((mRetxCursor + 1) % kBsnMaxStreams);
+}
+
+void BsnStreamCoordinator::UpdateBeacon(BeaconFields& aFields) {
+  aFields.superframe.finalCapSlot = mPlan.Config().finalCapSlot;
+}
+
+Error BsnStreamCoordinator::WriteBeaconPayload(MutableByteView aOut, uint8_t& aLength) {
+  // Called while this beacon is built, one aTurnaroundTime before its SHR.
+  const TimeUs now = mScheduler.Now();
+  FlushStale(now);
+  BsnSchedule next;
+  mPlan.FillLayout(next);
+  next.ackBits = mCurrent.SlotCount();
+  std::memcpy(next.ack, mReceived, sizeof(next.ack));
+  AssignRetransmissions(next);
+  BSN_RETURN_IF_ERROR(WriteBsnSchedule(next, aOut, aLength));
+  mCurrent = next;
+  mCurrentBeaconShr = now + phy::kTurnaroundUs;
+  std::memset(mReceived, 0, sizeof(mReceived));
+  for (StreamState& state : mStreams) state.dataSeen = false;
+  return Error::kNone;
+}
+
+}  // namespace bsn::mac

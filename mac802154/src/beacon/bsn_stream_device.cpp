@@ -1,0 +1,186 @@
+#include "bsn/mac/beacon/bsn_stream_device.hpp"
+
+#include <cstring>
+
+#include "bsn/mac/beacon/beacon_transmitter.hpp"
+#include "bsn/mac/frame.hpp"
+#include "bsn/phy/phy_constants.hpp"
+#include "bsn/stack/byte_writer.hpp"
+
+namespace bsn::mac {
+
+BsnStreamDevice::BsnStreamDevice(Scheduler& aScheduler, phy::Radio& aRadio, BsnBatchSource& aSource)
+    : mScheduler(aScheduler),
+      mRadio(aRadio),
+      mSource(aSource),
+      mTimer(aScheduler, &Timer::Member<BsnStreamDevice, &BsnStreamDevice::HandleTimer>, this) {}
+
+void BsnStreamDevice::Configure(const BsnDeviceConfig& aConfig) { mConfig = aConfig; }
+
+void BsnStreamDevice::Stop() {
+  mTimer.Stop();
+  mPlannedCount = 0;
+  mPlannedNext = 0;
+}
+
+void BsnStreamDevice::RemoveFromRing(uint8_t aIndex) {
+  for (uint8_t i = aIndex; i + 1 < mRingCount; ++i) mRing[i] = mRing[i + 1];
+  --mRingCount;
+}
+
+void BsnStreamDevice::ReleaseAcked(const BsnSchedule& aSchedule) {
+  for (uint8_t r = 0; r < mSentCount; ++r) {
+    if (!aSchedule.Acked(mSent[r].slot)) continue;
+    for (uint8_t i = 0; i < mRingCount; ++i) {
+      if (mRing[i].sequence == mSent[r].sequence) {
+        RemoveFromRing(i);
+        ++mCounters.acked;
+        break;
+      }
+    }
+  }
+}
+
+void BsnStreamDevice::HandleBeacon(const TrackedBeacon& aBeacon) {
+  if (mConfig.stream == kBsnNoOwner || aBeacon.payload.size < kBeaconTimestampLength) return;
+  BsnSchedule schedule;
+  if (ParseBsnSchedule(aBeacon.payload.Subview(kBeaconTimestampLength, aBeacon.payload.size - kBeaconTimestampLength),
+                       schedule) != Error::kNone) {
+    ++mCounters.malformedSchedules;  // keep predicting from the last good one
+    return;
+  }
+  // The group ACK covers the previous superframe only: after a missed beacon
+  // what was sent then stays unacknowledged (and is sent again).
+  if (mHaveBsn && aBeacon.bsn == static_cast<uint8_t>(mLastBsn + 1)) ReleaseAcked(schedule);
+  mHaveBsn = true;
+  mLastBsn = aBeacon.bsn;
+  mPredicted = 0;
+  mSentCount = 0;
+  for (uint8_t i = 0; i < mRingCount; ++i) mRing[i].sentThisSuperframe = false;
+  mSecured = schedule.secured && mConfig.padForSecurity;
+  mBeaconIntervalUs = SuperframeTiming(aBeacon.superframe.beaconOrder, aBeacon.superframe.superframeOrder)
+                          .BeaconIntervalUs();
+
+  mTimer.Stop();
+  mPlannedCount = 0;
+  mPlannedNext = 0;
+  for (uint8_t slot = 0; slot < schedule.retxSlots; ++slot) {
+    if (schedule.retxOwner[slot] == mConfig.stream) {
+      mPlanned[mPlannedCount++] = Planned{aBeacon.shrStart + schedule.SlotOffsetUs(slot), Action::kRetransmit, slot};
+    }
+  }
+  const uint8_t data = schedule.DataSlotOf(mConfig.stream);
+  if (data != kBsnNoOwner) {
+    mPlanned[mPlannedCount++] = Planned{aBeacon.shrStart + schedule.SlotOffsetUs(data), Action::kData, data};
+  }
+  ArmNext();
+}
+
+void BsnStreamDevice::ArmNext() {
+  if (mPlannedNext >= mPlannedCount) return;
+  // Radio::Transmit starts the SHR one aTurnaroundTime after the call.
+  const TimeUs at = mPlanned[mPlannedNext].shr - phy::kTurnaroundUs;
+  mTimer.StartAt(at > mScheduler.Now() ? at : mScheduler.Now());
+}
+
+void BsnStreamDevice::CloseBatch(TimeUs aSlotTime) {
+  uint8_t msdu[kBsnMaxMsdu];
+  uint8_t length = 0;
+  const uint8_t room = static_cast<uint8_t>(kBsnMaxMsdu - (mSecured ? kBsnSecurityOverhead : 0));
+  mSource.WriteBatch(aSlotTime, MutableByteView(msdu, room), length);
+  if (length == 0 || length > room) return;
+  if (mRingCount == kBsnRingDepth) {
+    RemoveFromRing(0);
+    ++mCounters.overflow;
+  }
+  Batch& batch = mRing[mRingCount++];
+  batch.sequence = mNextSequence++;
+  batch.length = length;
+  batch.sentThisSuperframe = false;
+  std::memcpy(batch.msdu, msdu, length);
+  ++mCounters.batches;
+}
+
+bool BsnStreamDevice::Transmit(const Batch& aBatch, uint8_t aSlot, bool aRetransmission) {
+  if (mInFlight || mSentCount >= kMaxPlanned) return false;
+  uint8_t others = 0;
+  for (uint8_t i = 0; i < mRingCount; ++i) {
+    if (&mRing[i] != &aBatch && !mRing[i].sentThisSuperframe) ++others;
+  }
+  uint8_t msdu[kBsnMaxMsdu] = {};
+  std::memcpy(msdu, aBatch.msdu, aBatch.length);
+  const uint8_t length = static_cast<uint8_t>(aBatch.length + (mSecured ? kBsnSecurityOverhead : 0));
+
+  Frame frame;
+  frame.type = static_cast<uint8_t>(FrameType::kData);
+  frame.sequence = aBatch.sequence;  // the batch sequence: a resend keeps it (7.5.6.1)
+  frame.framePending = others > 0;   // asks for a retransmission slot
+  frame.dst = MacAddress::None();    // to the PAN coordinator (7.5.6.2)
+  frame.srcPanId = mConfig.panId;
+  frame.src = MacAddress::Short(mConfig.shortAddress);
+  frame.payload = ByteView(msdu, length);
+  uint8_t psdu[phy::kMaxPsduLength];
+  ByteWriter writer(psdu, sizeof(psdu));
+  if (WriteFrame(frame, writer) != Error::kNone) return false;
+  if (mRadio.Transmit(psdu, static_cast<uint8_t>(writer.Length())) != Error::kNone) return false;
+  mInFlight = true;
+  mSent[mSentCount++] = SentRecord{aSlot, aBatch.sequence};
+  if (aRetransmission) ++mCounters.retransmitted;
+  else ++mCounters.sent;
+  return true;
+}
+
+void BsnStreamDevice::HandleTimer() {
+  if (mPlannedNext >= mPlannedCount) return;
+  const Planned planned = mPlanned[mPlannedNext++];
+  switch (planned.action) {
+    case Action::kRetransmit:
+      for (uint8_t i = 0; i < mRingCount; ++i) {
+        if (mRing[i].sentThisSuperframe) continue;
+        if (Transmit(mRing[i], planned.slot, true)) mRing[i].sentThisSuperframe = true;
+        break;
+      }
+      break;
+    case Action::kData:
+      CloseBatch(planned.shr);
+      if (mRingCount > 0 && !mRing[mRingCount - 1].sentThisSuperframe &&
+          Transmit(mRing[mRingCount - 1], planned.slot, false)) {
+        mRing[mRingCount - 1].sentThisSuperframe = true;
+      }
+      break;
+    case Action::kPredicted:
+      // This superframe's beacon was missed: its group ACK (of what was
+      // sent last superframe) is lost, so those batches stay in the ring.
+      ++mLastBsn;
+      ++mPredicted;
+      mSentCount = 0;
+      for (uint8_t i = 0; i < mRingCount; ++i) mRing[i].sentThisSuperframe = false;
+      CloseBatch(planned.shr);
+      // The layout only changes on admission or release: for fewer than
+      // aMaxLostBeacons missed beacons the last one's data slot still holds.
+      if (mPredicted < kMaxLostBeacons && mRingCount > 0 && Transmit(mRing[mRingCount - 1], planned.slot, false)) {
+        mRing[mRingCount - 1].sentThisSuperframe = true;
+        ++mCounters.predictedSlots;
+      } else {
+        ++mCounters.silentSlots;
+      }
+      break;
+  }
+  if (planned.action != Action::kRetransmit && mBeaconIntervalUs > 0) {
+    // Until the next beacon re-plans, predict the next data slot.
+    mPlannedCount = 0;
+    mPlannedNext = 0;
+    mPlanned[mPlannedCount++] = Planned{planned.shr + mBeaconIntervalUs, Action::kPredicted, planned.slot};
+  }
+  ArmNext();
+}
+
+bool BsnStreamDevice::HandleTxDone(Error aStatus, TimeUs aSfdTime) {
+  (void)aStatus;
+  (void)aSfdTime;
+  if (!mInFlight) return false;
+  mInFlight = false;
+  return true;
+}
+
+}  // namespace bsn::mac

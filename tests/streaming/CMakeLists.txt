@@ -1,0 +1,6 @@
+# tests/streaming: the BSN streaming schedule (issue 9 item 2): beacon
+# payload layout, admission, slots on air, group ACK and retransmission,
+# resynchronisation, frame error injection, tshark, capacity smoke.
+bsn_add_test(streaming_test
+  SOURCES bsn_schedule_test.cpp bsn_stream_air_test.cpp frame_error_test.cpp
+  LIBS bsn_mac_beacon bsn_stack_sim)
