@@ -22,3 +22,4 @@ add_subdirectory(coordinator)
 add_subdirectory(node_app)
 add_subdirectory(sim)
 add_subdirectory(mac_beacon)
+add_subdirectory(streaming)  # issue 9: the BSN streaming schedule
