@@ -57,3 +57,13 @@ add_test(NAME app_profile_interop.host_link_stream
           --tool $<TARGET_FILE:app_profile_host_link_stream_tool> --python-dir ${app_py_dir}
           --work-dir ${CMAKE_CURRENT_BINARY_DIR}/interop)
 set_tests_properties(app_profile_interop.host_link_stream PROPERTIES LABELS "unit;interop")
+
+# OrientationDeltaBatch from the node's encoder (nanopb) decoded by python
+# protobuf and rebuilt from the documented layout.
+add_executable(app_profile_delta_interop_tool delta_interop_tool.cpp)
+target_link_libraries(app_profile_delta_interop_tool PRIVATE bsn_app_profile bsn_warnings)
+add_dependencies(app_profile_delta_interop_tool app_profile_python_protos)
+add_test(NAME app_profile_interop.delta_batch
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/delta_interop_test.py
+          --tool $<TARGET_FILE:app_profile_delta_interop_tool> --python-dir ${app_py_dir})
+set_tests_properties(app_profile_interop.delta_batch PROPERTIES LABELS "unit;interop")
