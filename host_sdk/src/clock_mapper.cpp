@@ -96,7 +96,10 @@ int64_t ClockMapper::ToHostUs(int64_t aNetworkUs) const {
   if (!mHaveFit) {
     return aNetworkUs;
   }
-  return aNetworkUs + static_cast<int64_t>(std::llround(Predict(aNetworkUs)));
+  // Round half away from zero, as llround, without the library call (this
+  // runs once per decoded sample).
+  const double offset = Predict(aNetworkUs);
+  return aNetworkUs + static_cast<int64_t>(offset < 0.0 ? offset - 0.5 : offset + 0.5);
 }
 
 }  // namespace bsn::host

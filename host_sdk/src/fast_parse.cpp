@@ -23,8 +23,14 @@ class WireReader {
   // A varint of at most aMaxOctets octets (5 for 32-bit, 10 for 64-bit
   // values); longer or truncated ones are not handled here.
   bool Varint(uint64_t& aValue, size_t aMaxOctets) {
-    if (mPos < mEnd && *mPos < 0x80) {  // Most values here take one octet.
+    // Most values here take one or two octets.
+    if (mPos < mEnd && *mPos < 0x80) {
       aValue = *mPos++;
+      return true;
+    }
+    if (mEnd - mPos >= 2 && mPos[1] < 0x80 && aMaxOctets >= 2) {
+      aValue = (mPos[0] & 0x7Fu) | (static_cast<uint32_t>(mPos[1]) << 7);
+      mPos += 2;
       return true;
     }
     uint64_t value = 0;

@@ -185,7 +185,9 @@ void NodeStream::EmitOrientation(const bsn_NodeFrame& aFrame, const BatchHeader&
       continue;  // counted by the tracker; a duplicate adds no information
     }
     EmitLostSlots<OrientationSample>(outcome, sampleTime, aHeader.samplePeriodUs, aClock, aSink, aCounters, false);
-    OrientationSample sample;
+    // Built inside the event: no copy of the sample on the way to the sink.
+    Event event(std::in_place_type<OrientationSample>);
+    OrientationSample& sample = std::get<OrientationSample>(event);
     uint32_t flags = aHeader.flags | (outcome.verdict == LossTracker::Verdict::kOutOfOrder ? kSampleOutOfOrder : 0);
     bool haveQ = false;
     if (!aRead(i, sample.dcm, sample.quaternion, haveQ)) {
@@ -206,7 +208,7 @@ void NodeStream::EmitOrientation(const bsn_NodeFrame& aFrame, const BatchHeader&
     sample.euler = DcmToEuler(sample.dcm);
     sample.header = MakeHeader(outcome.index, sampleTime, flags, aClock);
     ++aCounters.samples;
-    aSink(Event(std::move(sample)));
+    aSink(event);
     EmitLostSlots<OrientationSample>(outcome, sampleTime, aHeader.samplePeriodUs, aClock, aSink, aCounters, true);
   }
 }
