@@ -22,5 +22,6 @@ add_subdirectory(coordinator)
 add_subdirectory(node_app)
 add_subdirectory(sim)
 add_subdirectory(mac_beacon)
+add_subdirectory(view)  # the live view: server and browser test
 add_subdirectory(faults)  # fault suite: reboots, restarts, interference, host-link noise, killed recorder
 add_subdirectory(streaming)  # issue 9: the BSN streaming schedule

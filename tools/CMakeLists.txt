@@ -30,6 +30,7 @@ add_executable(bsn
   bsn/bench_command.cpp
   bsn/sim_command.cpp
   bsn/rangetest_command.cpp
+  bsn/view_command.cpp
 )
 target_include_directories(bsn PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bsn PRIVATE CLI11::CLI11 bsn_warnings)
@@ -40,3 +41,4 @@ target_link_libraries(bsn PRIVATE bsn_node_bench)  # fusion, calib, bench (bench
 target_link_libraries(bsn PRIVATE bsn_streaming_bench)  # bench sync (bench/streaming/)
 target_link_libraries(bsn PRIVATE bsn_sim)  # sim, rangetest
 target_link_libraries(bsn PRIVATE bsn_sim_body)  # sim lower-body-7
+target_link_libraries(bsn PRIVATE bsn_view)  # view (host_sdk/view/)

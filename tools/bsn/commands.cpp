@@ -15,6 +15,7 @@ void RegisterCalibCommand(CLI::App& aApp);
 void RegisterBenchCommand(CLI::App& aApp);
 void RegisterSimCommand(CLI::App& aApp);
 void RegisterRangetestCommand(CLI::App& aApp);
+void RegisterViewCommand(CLI::App& aApp);
 
 void RegisterAllCommands(CLI::App& aApp) {
   (void)aApp;
@@ -30,6 +31,7 @@ void RegisterAllCommands(CLI::App& aApp) {
   RegisterBenchCommand(aApp);
   RegisterSimCommand(aApp);
   RegisterRangetestCommand(aApp);
+  RegisterViewCommand(aApp);
 }
 
 }  // namespace bsn::tools

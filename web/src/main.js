@@ -1,0 +1,163 @@
+// The page: connects to `bsn view`, draws what the display frames say and
+// sends the controls' commands. window.bsnView exposes the state the
+// browser test and the frame-rate bench read.
+import './style.css';
+import { Connection } from './connection.js';
+import { SceneView } from './scene.js';
+import { Plots } from './plots.js';
+import { NodeTable } from './table.js';
+import { JOINTS, flexionDeg, segmentOf } from './segments.js';
+
+const $ = (id) => document.getElementById(id);
+const state = {
+  frames: 0,
+  fps: 0,
+  nodes: new Map(),  // addr -> latest frame node
+  stats: null,
+  notices: [],
+  replies: [],
+  rendered: 0,
+};
+window.bsnView = state;
+
+const scene = new SceneView($('scene'));
+const plots = new Plots($('euler-plot'), $('joint-plot'), JOINTS.map((j) => j[2]));
+const table = new NodeTable($('nodes').tBodies[0]);
+
+function log(text) {
+  const el = $('log');
+  el.textContent = `${new Date().toISOString().slice(11, 23)} ${text}\n${el.textContent}`.slice(0, 20000);
+}
+
+function selectedNode() {
+  return $('node-select').value;
+}
+
+function plotNode() {
+  const selected = selectedNode();
+  if (selected !== 'all' && state.nodes.has(selected)) return selected;
+  return state.nodes.keys().next().value;
+}
+
+function onFrame(frame) {
+  state.frames += 1;
+  const plotted = plotNode();
+  for (const node of frame.nodes) {
+    state.nodes.set(node.addr, node);
+    if (node.addr === plotted) {
+      $('plot-node').textContent = node.label;
+      for (const [t, r, p, y] of node.series) plots.euler.push(t, [r, p, y]);
+    }
+  }
+  // Joint angles at the frame's time from the latest orientation of each pair.
+  const bySegment = {};
+  let t = null;
+  for (const node of state.nodes.values()) {
+    const segment = segmentOf(node.label);
+    if (segment && node.q) bySegment[segment] = node;
+    if (node.t !== undefined) t = t === null ? node.t : Math.max(t, node.t);
+  }
+  if (t !== null && JOINTS.some(([p, d]) => bySegment[p] && bySegment[d])) {
+    plots.joints.push(t, JOINTS.map(([p, d]) => (bySegment[p] && bySegment[d] ? flexionDeg(bySegment[p].q, bySegment[d].q) : null)));
+  }
+  scene.update(frame.nodes);
+  refreshNodeSelect();
+}
+
+function refreshNodeSelect() {
+  const select = $('node-select');
+  for (const node of state.nodes.values()) {
+    let option = [...select.options].find((o) => o.value === node.addr);
+    if (!option) {
+      option = new Option(node.label, node.addr);
+      select.add(option);
+    }
+    if (option.text !== node.label) option.text = node.label;
+  }
+}
+
+function onStats(stats) {
+  state.stats = stats;
+  table.update(stats.nodes);
+  $('source').textContent = stats.source.describe + (stats.source.ended ? ` (ended: ${stats.source.end_reason})` : '');
+  const rec = stats.recording;
+  $('record').textContent = rec.active ? 'Stop recording' : 'Start recording';
+  $('record-status').textContent = rec.active ? `recording ${rec.path}: ${rec.records} records` : '';
+  for (const id of ['identify', 'calibrate', 'set-rate']) $(id).disabled = !stats.source.can_command;
+  if (stats.replay) {
+    $('replay').hidden = false;
+    const seek = $('seek');
+    seek.max = stats.replay.total_seconds;
+    if (document.activeElement !== seek) seek.value = stats.replay.seconds;
+    $('pause').textContent = stats.replay.paused ? 'Resume' : 'Pause';
+    $('position').textContent = `${stats.replay.seconds.toFixed(1)} / ${stats.replay.total_seconds.toFixed(1)} s`;
+  }
+}
+
+function onNotice(message) {
+  state.notices.push(message);
+  if (message.type === 'command_response') {
+    log(`${message.command} response from ${message.label} (${message.node}): status ${message.status}`);
+  } else if (message.type === 'command_ack') {
+    log(`coordinator ack of command ${message.sequence}: status ${message.status}`);
+  } else if (message.type === 'coordinator_event') {
+    log(`coordinator: ${message.event} ${message.node}`);
+  } else if (message.type === 'recording') {
+    log(message.active ? `recording to ${message.path}` : `recording stopped: ${message.records} records in ${message.path}`);
+  } else if (message.type === 'hello') {
+    $('source').textContent = message.describe;
+  }
+}
+
+const wsUrl = `${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`;
+const connection = new Connection(wsUrl, {
+  onMessage: (message) => {
+    if (message.type === 'frame') onFrame(message);
+    else if (message.type === 'stats') onStats(message);
+    else onNotice(message);
+  },
+  onState: (open) => {
+    $('connection').textContent = open ? 'live' : 'offline';
+    $('connection').classList.toggle('live', open);
+  },
+});
+
+async function command(cmd) {
+  try {
+    const reply = await connection.send(cmd);
+    state.replies.push(reply);
+    log(reply.ok ? `${cmd.cmd}: sent${reply.sequence ? ` (sequence ${reply.sequence})` : ''}` : `${cmd.cmd}: ${reply.error}`);
+    return reply;
+  } catch (error) {
+    log(`${cmd.cmd}: ${error.message}`);
+    return { ok: false, error: error.message };
+  }
+}
+window.bsnCommand = command;
+
+$('record').onclick = () => command({ cmd: state.stats && state.stats.recording.active ? 'record_stop' : 'record_start' });
+$('reference').onclick = () => command({ cmd: 'reference', node: 'all', samples: 100 });
+$('identify').onclick = () => command({ cmd: 'identify', node: selectedNode(), value: 5 });
+$('calibrate').onclick = () => command({ cmd: 'calibrate', node: selectedNode() });
+$('set-rate').onclick = () => command({ cmd: 'rate', node: selectedNode(), value: Number($('rate').value) });
+$('pause').onclick = () => command({ cmd: state.stats && state.stats.replay && state.stats.replay.paused ? 'resume' : 'pause' });
+$('seek').onchange = () => command({ cmd: 'seek', seconds: Number($('seek').value) });
+$('node-select').onchange = () => plots.euler.clear();
+
+// Rendering at the browser's pace; the frame rate is counted over each second.
+let countStart = performance.now();
+let counted = 0;
+function animate(now) {
+  scene.render();
+  plots.draw();
+  state.rendered += 1;
+  counted += 1;
+  if (now - countStart >= 1000) {
+    state.fps = (counted * 1000) / (now - countStart);
+    $('fps').textContent = `${state.fps.toFixed(0)} fps`;
+    countStart = now;
+    counted = 0;
+  }
+  requestAnimationFrame(animate);
+}
+requestAnimationFrame(animate);
