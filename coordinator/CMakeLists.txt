@@ -1,10 +1,15 @@
 # coordinator/: the FFD PAN coordinator application (portable core).
 #   bsn_coordinator  MAC/NWK adapter, node table, host-link output queue,
-#                    the Coordinator application and CoordinatorDevice
+#                    the Coordinator application and CoordinatorDevice;
+#                    MAC security and admission of both ends (install-code
+#                    link keys, network key transport)
 bsn_core_library(bsn_coordinator
   src/mac_nwk_adapter.cpp
+  src/key_transport.cpp
+  src/coordinator_security.cpp
+  src/joiner_security.cpp
   src/node_table.cpp
   src/host_link_output.cpp
   src/coordinator.cpp
 )
-target_link_libraries(bsn_coordinator PUBLIC bsn_nwk bsn_mac bsn_app_profile bsn_stack)
+target_link_libraries(bsn_coordinator PUBLIC bsn_nwk bsn_mac bsn_mac_security bsn_crypto bsn_app_profile bsn_stack)

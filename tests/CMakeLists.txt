@@ -24,4 +24,5 @@ add_subdirectory(sim)
 add_subdirectory(mac_beacon)
 add_subdirectory(view)  # the live view: server and browser test
 add_subdirectory(faults)  # fault suite: reboots, restarts, interference, host-link noise, killed recorder
+add_subdirectory(security_attacks)  # issue 10: spoofing, replay, tampering, floods, jamming, revocation
 add_subdirectory(streaming)  # issue 9: the BSN streaming schedule

@@ -13,6 +13,7 @@ Coordinator::Coordinator(Scheduler& aScheduler, nwk::Nlme& aNlme, nwk::ApsDataSe
     : mScheduler(aScheduler),
       mNlme(aNlme),
       mAps(aAps),
+      mNwk(aNwk),
       mMac(aMac),
       mStatusTimer(aScheduler, &Timer::Member<Coordinator, &Coordinator::HandleStatusTimer>, this),
       mOutput(aSink) {
@@ -79,6 +80,7 @@ void Coordinator::HandleChildJoined(uint16_t aShortAddress, uint64_t aExtendedAd
     record->haveCounter = false;  // A restarted node starts its APS counter anew.
     record->lastSeen = NetworkTime();
   }
+  if (mSecurity != nullptr) mSecurity->HandleChildJoined(aExtendedAddress, aShortAddress, mPanId);
 
   bsn_CoordinatorEvent event = bsn_CoordinatorEvent_init_default;
   if (rejoin) {
@@ -110,11 +112,33 @@ void Coordinator::HandleChildLeft(uint16_t aShortAddress) {
 // --- Admission -----------------------------------------------------------------
 
 bool Coordinator::IsAllowed(uint64_t aIeee) const {
-  if (!mConfig.allowListEnabled) return true;
+  if (mSecurity != nullptr && mSecurity->IsCommissioned(aIeee)) return true;
+  // With security an open network would admit devices that cannot hold
+  // the key: only the allow-list admits devices without an install code.
+  if (!mConfig.allowListEnabled) return mSecurity == nullptr;
   for (size_t i = 0; i < mConfig.allowListCount; ++i) {
     if (mConfig.allowList[i] == aIeee) return true;
   }
   return false;
+}
+
+bool Coordinator::Admit(uint64_t aIeee) {
+  if (!IsAllowed(aIeee) || (mSecurity != nullptr && mSecurity->PrepareAdmission(aIeee, mPanId) != Error::kNone)) {
+    ++mCounters.joinsRefused;
+    return false;
+  }
+  return true;
+}
+
+void Coordinator::RemoveJoined(NodeRecord& aRecord) {
+  mLeaveReason = bsn_LeaveReason_LEAVE_REASON_REMOVED;
+  // 05-3474 3.6.1.10.3: a parent removes a child with a leave request;
+  // the NLME reports it through HandleChildLeft, which frees the row.
+  const uint16_t address = aRecord.shortAddress;
+  if (mNlme.RequestLeave(address, false) != Error::kNone) {
+    HandleChildLeft(address);  // Not (or no longer) the NLME's child: drop the row ourselves.
+  }
+  mLeaveReason = bsn_LeaveReason_LEAVE_REASON_REQUESTED;
 }
 
 Error Coordinator::SetAllowList(const uint64_t* aList, size_t aCount, bool aEnabled) {
@@ -124,16 +148,27 @@ Error Coordinator::SetAllowList(const uint64_t* aList, size_t aCount, bool aEnab
   mConfig.allowListEnabled = aEnabled;
   for (NodeRecord& record : mNodes) {
     if (!record.inUse || IsAllowed(record.ieeeAddress)) continue;
-    mLeaveReason = bsn_LeaveReason_LEAVE_REASON_REMOVED;
-    // 05-3474 3.6.1.10.3: a parent removes a child with a leave request;
-    // the NLME reports it through HandleChildLeft, which frees the row.
-    const uint16_t address = record.shortAddress;
-    if (mNlme.RequestLeave(address, false) != Error::kNone) {
-      HandleChildLeft(address);  // Not (or no longer) the NLME's child: drop the row ourselves.
-    }
-    mLeaveReason = bsn_LeaveReason_LEAVE_REASON_REQUESTED;
+    // Revoked before the leave request goes out (that is secured with the
+    // network key to the node, which needs no key of ours to read it).
+    if (mSecurity != nullptr) mSecurity->Revoke(record.ieeeAddress);
+    RemoveJoined(record);
   }
   return Error::kNone;
+}
+
+Error Coordinator::CommissionNode(uint64_t aIeee, ByteView aInstallCode) {
+  if (mSecurity == nullptr) return Error::kInvalidState;
+  return mSecurity->CommissionNode(aIeee, aInstallCode);
+}
+
+void Coordinator::RemoveNode(uint64_t aIeee) {
+  size_t kept = 0;
+  for (size_t i = 0; i < mConfig.allowListCount; ++i) {
+    if (mConfig.allowList[i] != aIeee) mConfig.allowList[kept++] = mConfig.allowList[i];
+  }
+  mConfig.allowListCount = static_cast<uint8_t>(kept);
+  if (mSecurity != nullptr) mSecurity->Revoke(aIeee);
+  if (NodeRecord* record = mNodes.FindByIeee(aIeee)) RemoveJoined(*record);
 }
 
 void Coordinator::RememberCapability(uint64_t aIeee, uint8_t aCapability) {
@@ -148,10 +183,7 @@ void Coordinator::RememberCapability(uint64_t aIeee, uint8_t aCapability) {
 }
 
 bool Coordinator::AllowAssociation(uint64_t aDevice, uint8_t aCapability) {
-  if (!IsAllowed(aDevice)) {
-    ++mCounters.joinsRefused;
-    return false;
-  }
+  if (!Admit(aDevice)) return false;
   RememberCapability(aDevice, aCapability);
   return true;
 }
@@ -160,13 +192,17 @@ void Coordinator::HandleNwkCommand(const nwk::NwkHeader& aHeader, const nwk::Nwk
   if (aCommand.id == nwk::NwkCommandId::kRejoinRequest) {
     // 3.6.1.4.2: a rejoin carries the device's IEEE address in the NWK header.
     const uint64_t ieee = aHeader.srcIeeePresent ? aHeader.srcIeee : 0;
-    if (!IsAllowed(ieee)) {
-      ++mCounters.joinsRefused;
-      return;  // No response: the device keeps looking elsewhere.
-    }
+    if (!Admit(ieee)) return;  // No response: the device keeps looking elsewhere.
     RememberCapability(ieee, aCommand.rejoinRequest.capabilityInformation);
   }
   mNlme.HandleNwkCommand(aHeader, aCommand, aLqi);
+}
+
+void Coordinator::HandleAssociationResponseSent(uint64_t aDevice, bool aDelivered) {
+  // The node listens at its new address only once it has the response (the
+  // NLME reports the child before that); the node's row exists by now, so
+  // the key goes indirect to a sleepy node.
+  if (mSecurity != nullptr && aDelivered) mSecurity->SendPendingKey(aDevice, mNwk);
 }
 
 bool Coordinator::IsRxOffWhenIdle(uint16_t aShortAddress) {
@@ -286,6 +322,7 @@ void Coordinator::SendStatus(bool aWithNodes) {
 }
 
 void Coordinator::HandleStatusTimer() {
+  if (mSecurity != nullptr) mSecurity->ResendPendingKeys(mNwk);
   SendStatus(mConfig.statusIncludesNodes);
   mStatusTimer.StartIn(mConfig.statusInterval);
 }

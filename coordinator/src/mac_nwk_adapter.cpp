@@ -72,6 +72,10 @@ void MacNwkAdapter::Reset() {
 }
 
 Error MacNwkAdapter::SendMacData(uint16_t aMacDst, ByteView aMsdu) {
+  return Submit(aMacDst, aMsdu, kChannelAccessRetries);
+}
+
+Error MacNwkAdapter::Submit(uint16_t aMacDst, ByteView aMsdu, uint8_t aRetriesLeft) {
   mac::McpsDataRequest request;
   request.srcAddrMode = mac::AddressMode::kShort;
   request.dstPanId = mMac->Pib().panId;
@@ -83,6 +87,18 @@ Error MacNwkAdapter::SendMacData(uint16_t aMacDst, ByteView aMsdu) {
   request.indirect = !broadcast && mPolicy != nullptr && mPolicy->IsRxOffWhenIdle(aMacDst);
   BSN_RETURN_IF_ERROR(ToError(mMac->McpsDataRequest(request)));
   mHandleDst[mNextHandle % kHandleSlots] = aMacDst;
+  if (!broadcast && !request.indirect && aRetriesLeft > 0 && aMsdu.size <= mac::kMaxMacPayloadLength) {
+    for (RetrySlot& slot : mRetry) {
+      if (slot.inUse) continue;
+      slot.inUse = true;
+      slot.handle = mNextHandle;
+      slot.retriesLeft = aRetriesLeft;
+      slot.dst = aMacDst;
+      slot.length = static_cast<uint8_t>(aMsdu.size);
+      for (size_t i = 0; i < aMsdu.size; ++i) slot.msdu[i] = aMsdu.data[i];
+      break;
+    }
+  }
   ++mNextHandle;
   if (request.indirect) {
     ++mCounters.txIndirect;
@@ -93,6 +109,16 @@ Error MacNwkAdapter::SendMacData(uint16_t aMacDst, ByteView aMsdu) {
 }
 
 void MacNwkAdapter::HandleMcpsDataConfirm(const mac::McpsDataConfirm& aConfirm) {
+  for (RetrySlot& slot : mRetry) {
+    if (!slot.inUse || slot.handle != aConfirm.msduHandle) continue;
+    slot.inUse = false;
+    if (aConfirm.status == mac::Status::kChannelAccessFailure &&
+        Submit(slot.dst, ByteView(slot.msdu, slot.length), static_cast<uint8_t>(slot.retriesLeft - 1)) ==
+            Error::kNone) {
+      ++mCounters.txChannelAccessRetries;
+      return;  // Its confirm will tell.
+    }
+  }
   if (aConfirm.status == mac::Status::kSuccess) return;
   if (aConfirm.status != mac::Status::kNoAck && aConfirm.status != mac::Status::kChannelAccessFailure &&
       aConfirm.status != mac::Status::kTransactionExpired) {
@@ -146,6 +172,9 @@ void MacNwkAdapter::HandleMlmeCommStatusIndication(const mac::MacAddress& aDst, 
   // and the NLME ignores devices that are not its children.
   if (mNlme != nullptr && aDst.IsExtended()) {
     mNlme->HandleAssociateResponseStatus(aDst.extendedAddress, aStatus == mac::Status::kSuccess);
+  }
+  if (mPolicy != nullptr && aDst.IsExtended()) {
+    mPolicy->HandleAssociationResponseSent(aDst.extendedAddress, aStatus == mac::Status::kSuccess);
   }
 }
 

@@ -3,3 +3,8 @@
 bsn_add_test(coordinator_test
   SOURCES coordinator_test.cpp
   LIBS bsn_coordinator bsn_stack_sim)
+
+# Install code CRC and link key (published example), APS Transport-Key layout.
+bsn_add_test(key_transport_test
+  SOURCES key_transport_test.cpp
+  LIBS bsn_coordinator)

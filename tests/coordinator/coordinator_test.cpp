@@ -24,6 +24,11 @@ constexpr uint8_t kChannel = 15;
 constexpr uint32_t kChannelMask = 1u << kChannel;
 constexpr uint64_t kCoordinatorIeee = 0x00124b0000c00001ULL;
 constexpr uint64_t kNodeIeeeBase = 0x00124b0000a00000ULL;
+// These tests check the application's logic against frames read off the
+// air (payloads, RSSI, timing), so the coordinator runs without MAC
+// security here; the secured composition (admission, key transport, every
+// attack) is tested in tests/security_attacks and the unit tests below.
+const CoordinatorDeviceSecurity kInClear{false};
 
 // The host side of the link: keeps every byte the coordinator wrote.
 struct CaptureSink final : HostLinkSink {
@@ -141,7 +146,8 @@ class CoordinatorTest : public ::testing::Test {
       : scheduler(11),
         medium(scheduler, 11),
         coordinatorRadio(medium, phy::Position{0, 0, 0}),
-        device(scheduler, coordinatorRadio, scheduler.CreateRng(1), scheduler.CreateRng(2), kCoordinatorIeee, sink) {
+        device(scheduler, coordinatorRadio, scheduler.CreateRng(1), scheduler.CreateRng(2), kCoordinatorIeee, sink,
+               kInClear) {
     air.coordinatorNode = coordinatorRadio.NodeId();
     medium.AddObserver(&air);
   }
@@ -741,7 +747,8 @@ TEST(CoordinatorLoad, EightNodesOverA115200BaudHostLink) {
   PacedSink uart;
   phy::SimRadio radio(medium, phy::Position{0, 0, 0});
   air.coordinatorNode = radio.NodeId();
-  CoordinatorDevice device(scheduler, radio, scheduler.CreateRng(1), scheduler.CreateRng(2), kCoordinatorIeee, uart);
+  CoordinatorDevice device(scheduler, radio, scheduler.CreateRng(1), scheduler.CreateRng(2), kCoordinatorIeee, uart,
+                           kInClear);
   std::vector<std::unique_ptr<TestNode>> nodes;
   for (size_t i = 0; i < 8; ++i) {
     nodes.push_back(std::make_unique<TestNode>(scheduler, medium, phy::Position{1.0, 0.2 * i, 0}, 100 + 10 * i,

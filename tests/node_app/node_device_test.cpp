@@ -108,7 +108,10 @@ class NodeDeviceTest : public ::testing::TestWithParam<bool> {
         mTruth(StaticAttitude),
         mCoordinatorRadio(mMedium, phy::Position{0, 0, 0}),
         mCoordinator(mScheduler, mCoordinatorRadio, mScheduler.CreateRng(1), mScheduler.CreateRng(2),
-                     0x00124b0000c00001ULL, mSink),
+                     0x00124b0000c00001ULL, mSink,
+                     // The node here has no MAC security (this tests the application
+                     // stack); secured nodes: tests/security_attacks.
+                     coordinator::CoordinatorDeviceSecurity{false}),
         mNode(std::make_unique<NodeDevice>(mScheduler, mMedium, mTruth, GetParam())) {
     mMedium.SetLinkPathLoss(mCoordinatorRadio.NodeId(), mNode->mRadio.NodeId(), 60.0);
   }

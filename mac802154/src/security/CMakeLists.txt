@@ -13,6 +13,7 @@ bsn_core_library(bsn_mac_security
   incoming_frame_security.cpp
   mac_security_hook.cpp
   network_security.cpp
+  network_security_hook.cpp
 )
 # bsn_core_library publishes ${CMAKE_CURRENT_SOURCE_DIR}/include, which does
 # not exist here; the headers live with the rest of the MAC's.

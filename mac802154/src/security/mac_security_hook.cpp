@@ -13,12 +13,7 @@ static_assert(static_cast<uint8_t>(Status::kUnavailableKey) == static_cast<uint8
 
 Status MacSecurityHook::SecureFrame(Frame& aFrame, const McpsSecurity& aSecurity, ExtendedAddress aOwnExtAddress,
                                     MutableByteView aPsdu, size_t& aLength) {
-  OutgoingSecurity request;
-  request.level = aSecurity.level;
-  request.keyIdMode = aSecurity.keyIdMode;
-  request.keySource = aSecurity.keySource;
-  request.keyIndex = aSecurity.keyIndex;
-  return ToMacStatus(mSecurity.SecureOutgoingFrame(aFrame, request, aOwnExtAddress, aPsdu, aLength));
+  return ToMacStatus(mSecurity.SecureOutgoingFrame(aFrame, ToOutgoingSecurity(aSecurity), aOwnExtAddress, aPsdu, aLength));
 }
 
 Status MacSecurityHook::UnsecureFrame(MutableByteView aPsdu, Frame& aFrame) {

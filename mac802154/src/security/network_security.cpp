@@ -27,16 +27,33 @@ KeyDeviceDescriptor* FindKeyDevice(KeyDescriptor& aKey, uint8_t aHandle) {
 
 }  // namespace
 
-Error InstallNetworkSecurity(MacSecurity& aSecurity, const uint8_t aKey[crypto::kAesKeySize], uint8_t aKeyIndex,
-                             SecurityLevel aMinimum) {
-  aSecurity.SetSecurityEnabled(true);
+Error InstallNetworkKey(MacSecurity& aSecurity, const uint8_t aKey[crypto::kAesKeySize], uint8_t aKeyIndex) {
   aSecurity.SetDefaultKeySource(kNetworkKeySource);
+  if (KeyDescriptor* existing = FindNetworkKey(aSecurity, aKeyIndex)) {
+    std::memcpy(existing->key, aKey, crypto::kAesKeySize);
+    return Error::kNone;
+  }
   KeyDescriptor key;
   std::memcpy(key.key, aKey, crypto::kAesKeySize);
   BSN_RETURN_IF_ERROR(key.AddLookup(MakeIndexLookup(KeyIdMode::kIndex, kNetworkKeySource, aKeyIndex)));
   BSN_RETURN_IF_ERROR(key.AddAllUsages());
   uint8_t handle = 0;
-  BSN_RETURN_IF_ERROR(aSecurity.Tables().AddKey(key, handle));
+  return aSecurity.Tables().AddKey(key, handle);
+}
+
+bool HasNetworkKey(MacSecurity& aSecurity, uint8_t aKeyIndex) { return FindNetworkKey(aSecurity, aKeyIndex) != nullptr; }
+
+Error PrepareNetworkSecurity(MacSecurity& aSecurity, SecurityLevel aMinimum) {
+  aSecurity.SetSecurityEnabled(true);
+  aSecurity.SetDefaultKeySource(kNetworkKeySource);
+  return InstallDefaultSecurityLevels(aSecurity.Tables(), aMinimum);
+}
+
+Error InstallNetworkSecurity(MacSecurity& aSecurity, const uint8_t aKey[crypto::kAesKeySize], uint8_t aKeyIndex,
+                             SecurityLevel aMinimum) {
+  aSecurity.SetSecurityEnabled(true);
+  aSecurity.SetDefaultKeySource(kNetworkKeySource);
+  BSN_RETURN_IF_ERROR(InstallNetworkKey(aSecurity, aKey, aKeyIndex));
   return InstallDefaultSecurityLevels(aSecurity.Tables(), aMinimum);
 }
 

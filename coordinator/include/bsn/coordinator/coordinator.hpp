@@ -14,6 +14,7 @@
 #include "bsn/app/host_link_frame.hpp"
 #include "bsn/app/messages.hpp"
 #include "bsn/coordinator/coordinator_config.hpp"
+#include "bsn/coordinator/coordinator_security.hpp"
 #include "bsn/coordinator/host_link_output.hpp"
 #include "bsn/coordinator/mac_nwk_adapter.hpp"
 #include "bsn/coordinator/node_table.hpp"
@@ -31,7 +32,7 @@ struct CoordinatorCounters {
   uint32_t recordsDropped = 0;      // Host-link records dropped (queue full or encoding failed).
   uint32_t hostCommands = 0;        // HostCommands accepted (acked OK).
   uint32_t hostRecordsMalformed = 0;  // Intact host frames that were not a valid HostCommand.
-  uint32_t joinsRefused = 0;        // Associations and rejoins refused by the allow-list.
+  uint32_t joinsRefused = 0;        // Associations and rejoins refused (not commissioned nor allow-listed, or no security table room).
   uint32_t commandsSent = 0;        // Commands handed to the APS for a node.
   uint32_t commandsFailed = 0;      // Commands the APS refused (queue full) or that got no APS ack.
 };
@@ -52,6 +53,22 @@ class Coordinator final : public nwk::NlmeObserver,
   // everyone). Joined nodes that are no longer allowed are told to leave
   // (NWK leave request) and reported as node_left with reason REMOVED.
   [[nodiscard]] Error SetAllowList(const uint64_t* aList, size_t aCount, bool aEnabled);
+
+  // Security (CoordinatorDevice sets it; null: frames in clear, admission
+  // by the allow-list alone). With security, a device is admitted if it
+  // was commissioned with its install code (it is then sent the network
+  // key under its link key) or, when the allow-list is enabled, if it is
+  // listed (it must hold the network key already).
+  void SetSecurity(CoordinatorSecurity* aSecurity) { mSecurity = aSecurity; }
+  CoordinatorSecurity* Security() { return mSecurity; }
+  // Commissioning (host SDK): the node's 18-octet install code.
+  // kInvalidState without security; kInvalidArgs: bad code; kNoBufs: full.
+  [[nodiscard]] Error CommissionNode(uint64_t aIeee, ByteView aInstallCode);
+  // Removes a node for good: its install code is deleted, its frames are
+  // refused from now on (network key blacklisted, link key deleted), it is
+  // taken off the allow-list and, if joined, told to leave (node_left
+  // with reason REMOVED).
+  void RemoveNode(uint64_t aIeee);
 
   // Host-link input: any bytes from the host (UART receive); every intact
   // HostCommand is executed, everything else counted and dropped.
@@ -83,6 +100,7 @@ class Coordinator final : public nwk::NlmeObserver,
   // AdapterPolicy.
   bool AllowAssociation(uint64_t aDevice, uint8_t aCapability) override;
   bool IsRxOffWhenIdle(uint16_t aShortAddress) override;
+  void HandleAssociationResponseSent(uint64_t aDevice, bool aDelivered) override;
 
  private:
   // Capability octets of devices that asked to join, until the NLME
@@ -94,6 +112,8 @@ class Coordinator final : public nwk::NlmeObserver,
   static constexpr size_t kPendingJoins = 4;
 
   bool IsAllowed(uint64_t aIeee) const;
+  bool Admit(uint64_t aIeee);  // IsAllowed and the security tables prepared.
+  void RemoveJoined(NodeRecord& aRecord);
   void RememberCapability(uint64_t aIeee, uint8_t aCapability);
   void ExecuteHostCommand(const bsn_HostCommand& aCommand);
   bsn_AckStatus ExecutePermitJoin(const bsn_PermitJoin& aPermit);
@@ -113,7 +133,9 @@ class Coordinator final : public nwk::NlmeObserver,
   Scheduler& mScheduler;
   nwk::Nlme& mNlme;
   nwk::ApsDataService& mAps;
+  nwk::NwkDataService& mNwk;
   MacNwkAdapter& mMac;
+  CoordinatorSecurity* mSecurity = nullptr;
   CoordinatorConfig mConfig;
   bool mStarted = false;
   bool mFormed = false;

@@ -51,6 +51,12 @@ class AdapterPolicy {
   // True if frames to NWK neighbour aShortAddress must wait in the
   // indirect queue for its data request (its receiver is off when idle).
   virtual bool IsRxOffWhenIdle(uint16_t aShortAddress) = 0;
+  // The association response to aDevice was acknowledged (aDelivered) or
+  // not: the device now knows its address and listens at it.
+  virtual void HandleAssociationResponseSent(uint64_t aDevice, bool aDelivered) {
+    (void)aDevice;
+    (void)aDelivered;
+  }
 };
 
 struct AdapterCounters {
@@ -59,7 +65,15 @@ struct AdapterCounters {
   uint32_t txDirect = 0;
   uint32_t txIndirect = 0;
   uint32_t txFailures = 0;           // NO_ACK, CHANNEL_ACCESS_FAILURE, TRANSACTION_EXPIRED confirms.
+  uint32_t txChannelAccessRetries = 0;  // Frames sent again after CHANNEL_ACCESS_FAILURE.
 };
+
+// Direct unicasts sent again after CHANNEL_ACCESS_FAILURE (a busy channel:
+// another network, or a rogue flooding it). The MAC retries only a missing
+// ACK (macMaxFrameRetries); a sensor batch is sent once, so a few ms of busy
+// channel would lose it. Two more CSMA-CA rounds, for up to 4 frames in flight.
+constexpr uint8_t kChannelAccessRetries = 2;
+constexpr size_t kChannelAccessRetrySlots = 4;
 
 class MacNwkAdapter final : public mac::MacUpper, public nwk::MlmeSap, public nwk::McpsDataSink {
  public:
@@ -118,6 +132,18 @@ class MacNwkAdapter final : public mac::MacUpper, public nwk::MlmeSap, public nw
   // name its destination to the NLME (parent loss detection).
   static constexpr size_t kHandleSlots = 16;
 
+  // A direct unicast kept until its confirm, to send again after a
+  // channel access failure.
+  struct RetrySlot {
+    bool inUse = false;
+    uint8_t handle = 0;
+    uint8_t retriesLeft = 0;
+    uint8_t length = 0;
+    uint16_t dst = 0;
+    uint8_t msdu[mac::kMaxMacPayloadLength] = {};
+  };
+  Error Submit(uint16_t aMacDst, ByteView aMsdu, uint8_t aRetriesLeft);
+
   mac::Mac* mMac = nullptr;
   nwk::MlmeObserver* mNlme = nullptr;
   nwk::NwkDataService* mData = nullptr;
@@ -127,6 +153,7 @@ class MacNwkAdapter final : public mac::MacUpper, public nwk::MlmeSap, public nw
   uint8_t mScanDuration = kDefaultScanDuration;
   uint8_t mNextHandle = 0;
   uint16_t mHandleDst[kHandleSlots] = {};
+  RetrySlot mRetry[kChannelAccessRetrySlots];
 };
 
 }  // namespace bsn::coordinator

@@ -1,12 +1,18 @@
 // One simulated MARG sensor node as the firmware assembles it: SimRadio,
 // MAC, MAC/NWK adapter, NWK, APS, NLME, ApsUplink, MacPollHook,
 // MacLinkStatus, the simulated sensors over a TruthProvider and NodeApp.
-// The application starts when the node joins and stops when it leaves.
+// The application starts when the node joins (and, with security, holds
+// the network key) and stops when it leaves. Security (docs/security.md):
+// by default the node holds an install code, joins under the link key
+// derived from it and is given the network key by the coordinator it was
+// commissioned with (Coordinator::CommissionNode(ieee, InstallCode())).
 #pragma once
 
 #include <cstdint>
 
+#include "bsn/coordinator/joiner_security.hpp"
 #include "bsn/coordinator/mac_nwk_adapter.hpp"
+#include "bsn/crypto/software_aes_engine.hpp"
 #include "bsn/mac/mac.hpp"
 #include "bsn/node/app/aps_uplink.hpp"
 #include "bsn/node/app/local_network_clock.hpp"
@@ -33,6 +39,22 @@ class SimBoard final : public node::NodeBoard {
   uint32_t mReboots = 0;
 };
 
+enum class NodeSecurityMode : uint8_t {
+  kNone,         // Frames in clear (only a coordinator built without security admits it).
+  kInstallCode,  // Admission by install code, network key delivered under the link key.
+  kNetworkKey,   // The network key commissioned into the node (allow-list admission).
+};
+
+// A simulated node's install code: 16 octets drawn from its EUI-64 on a
+// stream of their own, then the CRC (a real node has it printed on it).
+inline void MakeSimulatedInstallCode(uint64_t aIeee, uint8_t aCode[coordinator::kInstallCodeLength]) {
+  Rng rng(aIeee ^ 0x5eedc0de1c0de5ULL, 0x696e7374616c6cULL);  // "install"
+  for (size_t i = 0; i < coordinator::kInstallCodeKeyLength; ++i) aCode[i] = static_cast<uint8_t>(rng.NextUint32());
+  const uint16_t crc = coordinator::CalculateInstallCodeCrc(ByteView(aCode, coordinator::kInstallCodeKeyLength));
+  aCode[coordinator::kInstallCodeKeyLength] = static_cast<uint8_t>(crc);
+  aCode[coordinator::kInstallCodeKeyLength + 1] = static_cast<uint8_t>(crc >> 8);
+}
+
 struct NodeDeviceConfig {
   uint64_t ieeeAddress = 0;
   uint32_t streamId = 0;  // base of the node's random streams (MAC, NWK, sensors)
@@ -40,14 +62,26 @@ struct NodeDeviceConfig {
   bool rxOnWhenIdle = true;
   node::NodeAppSettings app;
   phy::SimRadioConfig radio;
+  NodeSecurityMode security = NodeSecurityMode::kInstallCode;
+  // kInstallCode: the code (hasInstallCode false: MakeSimulatedInstallCode).
+  bool hasInstallCode = false;
+  uint8_t installCode[coordinator::kInstallCodeLength] = {};
+  // kNetworkKey: the commissioned network key.
+  uint8_t networkKey[crypto::kAesKeySize] = {};
+  // Where the outgoing frame counter persists (the node's flash). A node
+  // that reboots (a new NodeDevice) must get the same store, or it restarts
+  // below counters the coordinator has seen and is refused as a replay
+  // (COUNTER_ERROR) until it passes them. nullptr: in memory.
+  mac::NonVolatileStore* frameCounterStore = nullptr;
 };
 
-class NodeDevice final : public nwk::NlmeObserver {
+class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObserver {
  public:
   NodeDevice(VirtualScheduler& aScheduler, phy::Medium& aMedium, const phy::Position& aPosition,
              const node::TruthProvider& aTruth, const NodeDeviceConfig& aConfig)
       : mConfig(aConfig),
         mRadio(aMedium, aPosition, aConfig.radio),
+        mJoiner(mAes, aConfig.frameCounterStore),
         mMac(aScheduler, mRadio, aScheduler.CreateRng(aConfig.streamId), aConfig.ieeeAddress, mAdapter),
         mNwkRng(aScheduler.CreateRng(aConfig.streamId + 1)),
         mNwk(aScheduler, mAdapter, mNwkRng),
@@ -68,12 +102,32 @@ class NodeDevice final : public nwk::NlmeObserver {
     settings.rxOffWhenIdle = !aConfig.rxOnWhenIdle;
     settings.ieeeAddress = aConfig.ieeeAddress;
     mSettingsStatus = mApp.SetSettings(settings);
+    // CSMA-CA at the most persistent values 802.15.4-2006 allows
+    // (macMaxCSMABackoffs 0-5, macMaxBE 3-8, Table 86): a sample batch is
+    // sent once, so giving up on a busy channel (another network, a flood
+    // of frames from a rogue) loses it.
+    (void)mMac.MlmeSet(mac::PibAttribute::kMaxCsmaBackoffs, 5);
+    (void)mMac.MlmeSet(mac::PibAttribute::kMaxBe, 5);
+    if (!aConfig.hasInstallCode) MakeSimulatedInstallCode(aConfig.ieeeAddress, mConfig.installCode);
+    if (aConfig.security != NodeSecurityMode::kNone) {
+      mSecurityStatus = aConfig.security == NodeSecurityMode::kInstallCode
+                            ? mJoiner.InitWithInstallCode(aConfig.ieeeAddress, InstallCode())
+                            : mJoiner.InitWithNetworkKey(aConfig.ieeeAddress, aConfig.networkKey);
+      mMac.SetFrameSecurity(&mJoiner.Hook());
+      mJoiner.Bind(mAps, this);
+      mNwk.SetDataObserver(&mJoiner);
+    }
   }
   NodeDevice(const NodeDevice&) = delete;
   NodeDevice& operator=(const NodeDevice&) = delete;
 
   // The result of applying the configured NodeAppSettings (kNone if valid).
   Error SettingsStatus() const { return mSettingsStatus; }
+  // kNone unless the install code or the key tables were refused.
+  Error SecurityStatus() const { return mSecurityStatus; }
+  // What a commissioner gives the coordinator (18 octets, CRC included).
+  ByteView InstallCode() const { return ByteView(mConfig.installCode, sizeof(mConfig.installCode)); }
+  coordinator::JoinerSecurity& Security() { return mJoiner; }
 
   // Joins; a failed attempt (e.g. association frames of several nodes
   // colliding) is retried after a random 0.2-0.6 s until joined.
@@ -104,7 +158,16 @@ class NodeDevice final : public nwk::NlmeObserver {
     mShortAddress = aShortAddress;
     mPoll.SetParent(mNlme.ParentAddress());
     mLink.SetParent(mNlme.ParentAddress());
-    mApp.Start();
+    if (mConfig.security == NodeSecurityMode::kNone) {
+      mApp.Start();
+      return;
+    }
+    mJoiner.HandleJoined(mMac, mNlme.ParentAddress());
+    if (mJoiner.HasNetworkKey()) mApp.Start();  // Otherwise when the key arrives.
+  }
+  // coordinator::JoinerObserver.
+  void HandleNetworkKeyInstalled() override {
+    if (mJoined) mApp.Start();
   }
   void HandleLeft(bool) override {
     mJoined = false;
@@ -126,6 +189,8 @@ class NodeDevice final : public nwk::NlmeObserver {
   // Declaration order is construction order (each layer after what it calls).
   NodeDeviceConfig mConfig;
   phy::SimRadio mRadio;
+  crypto::SoftwareAesEngine mAes;
+  coordinator::JoinerSecurity mJoiner;
   coordinator::MacNwkAdapter mAdapter;
   mac::Mac mMac;
   Rng mNwkRng;
@@ -142,6 +207,7 @@ class NodeDevice final : public nwk::NlmeObserver {
   Rng mRetryRng;
   Timer mRetryTimer;
   Error mSettingsStatus = Error::kNone;
+  Error mSecurityStatus = Error::kNone;
   bool mWantJoined = false;
   uint32_t mJoinFailures = 0;
   bool mJoined = false;

@@ -22,6 +22,16 @@ class MacSecurityHook final : public MacFrameSecurity {
   MacSecurity& mSecurity;
 };
 
+// The MCPS-DATA security parameters as the outgoing procedure's request.
+inline OutgoingSecurity ToOutgoingSecurity(const McpsSecurity& aSecurity) {
+  OutgoingSecurity request;
+  request.level = aSecurity.level;
+  request.keyIdMode = aSecurity.keyIdMode;
+  request.keySource = aSecurity.keySource;
+  request.keyIndex = aSecurity.keyIndex;
+  return request;
+}
+
 // SecurityStatus and Status share the values of Table 78.
 constexpr Status ToMacStatus(SecurityStatus aStatus) { return static_cast<Status>(aStatus); }
 

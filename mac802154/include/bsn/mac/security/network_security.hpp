@@ -26,6 +26,19 @@ constexpr uint8_t kNetworkKeyIndex = 1;
                                            uint8_t aKeyIndex = kNetworkKeyIndex,
                                            SecurityLevel aMinimum = SecurityLevel::kEncMic32);
 
+// Only the key of InstallNetworkSecurity (a node that receives the network
+// key after joining; the policy is already installed). Installing the key
+// it already holds under aKeyIndex is kNone and changes nothing; another
+// key under that index replaces it (devices and counters kept). kNoBufs:
+// the key table is full.
+[[nodiscard]] Error InstallNetworkKey(MacSecurity& aSecurity, const uint8_t aKey[crypto::kAesKeySize],
+                                      uint8_t aKeyIndex = kNetworkKeyIndex);
+bool HasNetworkKey(MacSecurity& aSecurity, uint8_t aKeyIndex = kNetworkKeyIndex);
+
+// Security on, macDefaultKeySource and the level policy, no key yet (a node
+// before it is given the network key). kNoBufs: the level table is full.
+[[nodiscard]] Error PrepareNetworkSecurity(MacSecurity& aSecurity, SecurityLevel aMinimum = SecurityLevel::kEncMic32);
+
 // Accept the network key from aExtAddress (short address aShort in aPanId,
 // 0xfffe when it has none yet): a device-table entry (frame counter 0) and
 // a KeyDeviceDescriptor of the network key. Called again for a known

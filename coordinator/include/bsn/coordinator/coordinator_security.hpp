@@ -1,0 +1,108 @@
+// The coordinator's half of MAC security and admission (docs/security.md):
+// the network key (ENC-MIC-32, key id mode 1) on every data frame, the
+// commissioning table of install-code link keys, and the admission steps:
+//  1. association indication of an admitted device (commissioned by install
+//     code, or on the allow-list and holding the network key already):
+//     PrepareAdmission makes it a peer of the network key (short 0xfffe)
+//     and, for an install-code device, installs its link key and makes it
+//     a link-key peer of the hook, so its association poll (secured under
+//     its link key) is accepted;
+//  2. child joined: the assigned short address goes into the device table,
+//     and an install-code device is sent the network key in an APS
+//     Transport-Key command, secured at the MAC under its link key;
+//  3. the device's first network-key frame ends the link-key phase (the
+//     hook drops the peer; the link-key slot is retired on the next sweep);
+//  4. Revoke: the device is blacklisted for the network key and its link
+//     key and commissioning entry are deleted.
+// Portable core: fixed tables, no heap.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "bsn/coordinator/key_transport.hpp"
+#include "bsn/crypto/aes_engine.hpp"
+#include "bsn/mac/security/mac_security.hpp"
+#include "bsn/mac/security/network_security_hook.hpp"
+#include "bsn/nwk/nlde.hpp"
+
+namespace bsn::coordinator {
+
+// Install codes the coordinator holds (one per body sensor and spare).
+constexpr size_t kMaxCommissionedNodes = 32;
+
+struct CoordinatorSecurityCounters {
+  uint32_t commissioned = 0;          // Install codes accepted.
+  uint32_t commissionRefused = 0;     // Install codes with a bad length or CRC, or table full.
+  uint32_t admittedByInstallCode = 0; // Admissions that took the link-key path.
+  uint32_t admittedByAllowList = 0;   // Admissions of devices expected to hold the network key.
+  uint32_t keysSent = 0;              // Transport-Key commands handed to the NWK.
+  uint32_t keySendFailures = 0;       // The NWK refused one (queue full), or a table was full.
+  uint32_t revoked = 0;
+};
+
+class CoordinatorSecurity {
+ public:
+  // aStore persists the outgoing frame counter (nullptr: in memory only, a
+  // simulation that never reboots the device).
+  CoordinatorSecurity(crypto::AesEngine& aAes, mac::NonVolatileStore* aStore)
+      : mAes(aAes), mSecurity(aAes, aStore), mHook(mSecurity) {}
+  CoordinatorSecurity(const CoordinatorSecurity&) = delete;
+  CoordinatorSecurity& operator=(const CoordinatorSecurity&) = delete;
+
+  // Boot: the network key, the level policy, the frame counter restored.
+  [[nodiscard]] Error Init(const uint8_t aNetworkKey[crypto::kAesKeySize], uint64_t aOwnIeee);
+
+  // Commissioning (from the host): aInstallCode is kInstallCodeLength
+  // octets with a valid CRC. kInvalidArgs: bad code; kNoBufs: table full.
+  [[nodiscard]] Error CommissionNode(uint64_t aIeee, ByteView aInstallCode);
+  bool IsCommissioned(uint64_t aIeee) const { return FindCommissioned(aIeee) != nullptr; }
+
+  // Step 1 (the device is admitted). kNoBufs: a security table is full
+  // (the association must then be refused).
+  [[nodiscard]] Error PrepareAdmission(uint64_t aIeee, uint16_t aPanId);
+  // Step 2: the assigned short address (the NLME's child joined).
+  void HandleChildJoined(uint64_t aIeee, uint16_t aShortAddress, uint16_t aPanId);
+  // Step 2, once the association response was delivered: aNwk sends the
+  // Transport-Key command (if aIeee is in its link-key phase).
+  void SendPendingKey(uint64_t aIeee, nwk::NldeDataSink& aNwk);
+  // Step 4: blacklisted for the network key, link key and install code deleted.
+  void Revoke(uint64_t aIeee);
+  // Retires the link keys of devices that completed step 3.
+  void Sweep();
+  // Sends the network key again to joined devices still in the link-key
+  // phase (the first Transport-Key was lost); called periodically.
+  void ResendPendingKeys(nwk::NldeDataSink& aNwk);
+
+  mac::NetworkSecurityHook& Hook() { return mHook; }
+  mac::MacSecurity& Security() { return mSecurity; }
+  const mac::MacSecurity& Security() const { return mSecurity; }
+  const CoordinatorSecurityCounters& Counters() const { return mCounters; }
+
+ private:
+  struct Commissioned {
+    bool inUse = false;
+    uint64_t ieee = 0;
+    uint8_t linkKey[crypto::kAesKeySize] = {};
+  };
+  // A device whose link key is in the key table.
+  struct LinkKeyUse {
+    uint64_t ieee = 0;  // 0: free.
+    uint16_t shortAddress = 0xffff;  // Assigned (step 2), else 0xffff.
+    uint16_t panId = 0xffff;
+  };
+  const Commissioned* FindCommissioned(uint64_t aIeee) const;
+  void SendKey(const LinkKeyUse& aUse, nwk::NldeDataSink& aNwk);
+
+  crypto::AesEngine& mAes;
+  mac::MacSecurity mSecurity;
+  mac::NetworkSecurityHook mHook;
+  Commissioned mCommissioned[kMaxCommissionedNodes];
+  LinkKeyUse mLinkKeyInUse[mac::kMaxLinkKeyPeers];
+  uint8_t mNetworkKey[crypto::kAesKeySize] = {};
+  uint64_t mOwnIeee = 0;
+  uint8_t mApsCounter = 0;
+  CoordinatorSecurityCounters mCounters;
+};
+
+}  // namespace bsn::coordinator

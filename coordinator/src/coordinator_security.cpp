@@ -1,0 +1,137 @@
+// CoordinatorSecurity: network key, install-code link keys, key delivery.
+#include "bsn/coordinator/coordinator_security.hpp"
+
+#include <cstring>
+
+#include "bsn/mac/security/network_security.hpp"
+
+namespace bsn::coordinator {
+
+Error CoordinatorSecurity::Init(const uint8_t aNetworkKey[crypto::kAesKeySize], uint64_t aOwnIeee) {
+  std::memcpy(mNetworkKey, aNetworkKey, sizeof(mNetworkKey));
+  mOwnIeee = aOwnIeee;
+  BSN_RETURN_IF_ERROR(mac::InstallNetworkSecurity(mSecurity, mNetworkKey));
+  return mSecurity.Restore();
+}
+
+const CoordinatorSecurity::Commissioned* CoordinatorSecurity::FindCommissioned(uint64_t aIeee) const {
+  for (const Commissioned& entry : mCommissioned) {
+    if (entry.inUse && entry.ieee == aIeee) return &entry;
+  }
+  return nullptr;
+}
+
+Error CoordinatorSecurity::CommissionNode(uint64_t aIeee, ByteView aInstallCode) {
+  uint8_t key[crypto::kAesKeySize] = {};
+  if (DeriveLinkKey(mAes, aInstallCode, key) != Error::kNone) {
+    ++mCounters.commissionRefused;
+    return Error::kInvalidArgs;
+  }
+  Commissioned* slot = const_cast<Commissioned*>(FindCommissioned(aIeee));
+  for (Commissioned& entry : mCommissioned) {
+    if (slot == nullptr && !entry.inUse) slot = &entry;
+  }
+  if (slot == nullptr) {
+    ++mCounters.commissionRefused;
+    return Error::kNoBufs;
+  }
+  slot->inUse = true;
+  slot->ieee = aIeee;
+  std::memcpy(slot->linkKey, key, sizeof(key));
+  std::memset(key, 0, sizeof(key));
+  ++mCounters.commissioned;
+  return Error::kNone;
+}
+
+void CoordinatorSecurity::Sweep() {
+  for (LinkKeyUse& use : mLinkKeyInUse) {
+    if (use.ieee != 0 && !mHook.IsLinkKeyPeer(use.ieee)) {
+      mac::RetireLinkKey(mSecurity, use.ieee);
+      use = LinkKeyUse{};
+    }
+  }
+}
+
+Error CoordinatorSecurity::PrepareAdmission(uint64_t aIeee, uint16_t aPanId) {
+  BSN_RETURN_IF_ERROR(mac::AddNetworkPeer(mSecurity, aIeee, mac::kShortAddressUseExtended, aPanId));
+  const Commissioned* entry = FindCommissioned(aIeee);
+  if (entry == nullptr) {
+    ++mCounters.admittedByAllowList;
+    return Error::kNone;
+  }
+  Sweep();
+  LinkKeyUse* slot = nullptr;
+  for (LinkKeyUse& use : mLinkKeyInUse) {
+    if (use.ieee == aIeee) slot = &use;
+  }
+  for (LinkKeyUse& use : mLinkKeyInUse) {
+    if (slot == nullptr && use.ieee == 0) slot = &use;
+  }
+  if (slot == nullptr) return Error::kNoBufs;  // Too many admissions at once: refuse, the node retries.
+  BSN_RETURN_IF_ERROR(mac::InstallLinkKey(mSecurity, aIeee, entry->linkKey));
+  BSN_RETURN_IF_ERROR(mac::AddLinkKeyDevice(mSecurity, aIeee, aIeee, mac::kShortAddressUseExtended, aPanId));
+  BSN_RETURN_IF_ERROR(mHook.AddLinkKeyPeer(aIeee));
+  *slot = LinkKeyUse{aIeee, 0xffff, aPanId};
+  ++mCounters.admittedByInstallCode;
+  return Error::kNone;
+}
+
+void CoordinatorSecurity::HandleChildJoined(uint64_t aIeee, uint16_t aShortAddress, uint16_t aPanId) {
+  if (mac::AddNetworkPeer(mSecurity, aIeee, aShortAddress, aPanId) != Error::kNone) {
+    ++mCounters.keySendFailures;
+    return;
+  }
+  if (!mHook.IsLinkKeyPeer(aIeee)) return;  // Holds the network key already (allow-list).
+  for (LinkKeyUse& use : mLinkKeyInUse) {
+    if (use.ieee != aIeee) continue;
+    use.shortAddress = aShortAddress;
+    use.panId = aPanId;
+    IgnoreError(mHook.AddLinkKeyPeer(aIeee, aShortAddress));
+    IgnoreError(mac::AddLinkKeyDevice(mSecurity, aIeee, aIeee, aShortAddress, aPanId));
+  }
+}
+
+void CoordinatorSecurity::SendPendingKey(uint64_t aIeee, nwk::NldeDataSink& aNwk) {
+  if (!mHook.IsLinkKeyPeer(aIeee)) return;
+  for (const LinkKeyUse& use : mLinkKeyInUse) {
+    if (use.ieee == aIeee && use.shortAddress != 0xffff) SendKey(use, aNwk);
+  }
+}
+
+void CoordinatorSecurity::ResendPendingKeys(nwk::NldeDataSink& aNwk) {
+  Sweep();
+  for (const LinkKeyUse& use : mLinkKeyInUse) {
+    if (use.ieee != 0 && use.shortAddress != 0xffff) SendKey(use, aNwk);
+  }
+}
+
+void CoordinatorSecurity::SendKey(const LinkKeyUse& aUse, nwk::NldeDataSink& aNwk) {
+  TransportKey key;
+  std::memcpy(key.key, mNetworkKey, sizeof(key.key));
+  key.sequenceNumber = mac::kNetworkKeyIndex;
+  key.destinationIeee = aUse.ieee;
+  key.sourceIeee = mOwnIeee;
+  uint8_t nsdu[kTransportKeyFrameLength] = {};
+  ByteWriter writer(nsdu, sizeof(nsdu));
+  const Error written = WriteTransportKeyFrame(key, mApsCounter++, writer);
+  std::memset(key.key, 0, sizeof(key.key));
+  // Radius 1: the key goes to a child, never through a router.
+  if (written != Error::kNone || aNwk.SendNwkData(aUse.shortAddress, writer.Written(), 1) != Error::kNone) {
+    ++mCounters.keySendFailures;
+  } else {
+    ++mCounters.keysSent;
+  }
+  std::memset(nsdu, 0, sizeof(nsdu));
+}
+
+void CoordinatorSecurity::Revoke(uint64_t aIeee) {
+  IgnoreError(mac::RevokeNetworkPeer(mSecurity, aIeee));
+  mHook.RemoveLinkKeyPeer(aIeee);
+  Sweep();
+  for (Commissioned& entry : mCommissioned) {
+    if (entry.inUse && entry.ieee == aIeee) entry = Commissioned{};
+  }
+  ++mCounters.revoked;
+}
+
+}  // namespace bsn::coordinator

@@ -1,0 +1,68 @@
+// Install-code CRC and link key; the APS Transport-Key command.
+#include "bsn/coordinator/key_transport.hpp"
+
+#include <cstring>
+
+#include "bsn/crypto/aes_mmo.hpp"
+#include "bsn/nwk/aps_frame.hpp"
+#include "bsn/stack/byte_reader.hpp"
+
+namespace bsn::coordinator {
+
+uint16_t CalculateInstallCodeCrc(ByteView aBytes) {
+  uint16_t crc = 0xffff;
+  for (size_t i = 0; i < aBytes.size; ++i) {
+    crc ^= aBytes.data[i];
+    for (int bit = 0; bit < 8; ++bit) crc = (crc & 1u) ? static_cast<uint16_t>((crc >> 1) ^ 0x8408u) : crc >> 1;
+  }
+  return static_cast<uint16_t>(~crc);
+}
+
+Error DeriveLinkKey(crypto::AesEngine& aAes, ByteView aInstallCode, uint8_t aLinkKey[crypto::kAesKeySize]) {
+  if (aInstallCode.size != kInstallCodeLength) return Error::kInvalidArgs;
+  const uint16_t crc = CalculateInstallCodeCrc(ByteView(aInstallCode.data, kInstallCodeKeyLength));
+  if (aInstallCode.data[kInstallCodeKeyLength] != static_cast<uint8_t>(crc) ||
+      aInstallCode.data[kInstallCodeKeyLength + 1] != static_cast<uint8_t>(crc >> 8)) {
+    return Error::kInvalidArgs;
+  }
+  return crypto::AesMmoHash(aAes, aInstallCode, aLinkKey);
+}
+
+Error WriteTransportKeyFrame(const TransportKey& aKey, uint8_t aApsCounter, ByteWriter& aWriter) {
+  nwk::ApsHeader header;
+  header.frameType = nwk::ApsFrameType::kCommand;
+  header.counter = aApsCounter;
+  uint8_t payload[kTransportKeyFrameLength] = {};
+  ByteWriter command(payload, sizeof(payload));
+  BSN_RETURN_IF_ERROR(command.WriteUint8(kApsCommandTransportKey));
+  BSN_RETURN_IF_ERROR(command.WriteUint8(kKeyTypeStandardNetworkKey));
+  BSN_RETURN_IF_ERROR(command.WriteBytes(aKey.key, sizeof(aKey.key)));
+  BSN_RETURN_IF_ERROR(command.WriteUint8(aKey.sequenceNumber));
+  BSN_RETURN_IF_ERROR(command.WriteUint64Le(aKey.destinationIeee));
+  BSN_RETURN_IF_ERROR(command.WriteUint64Le(aKey.sourceIeee));
+  const Error error = nwk::WriteApsFrame(header, command.Written(), aWriter);
+  // The plaintext key must not linger on the stack.
+  std::memset(payload, 0, sizeof(payload));
+  return error;
+}
+
+Error ParseTransportKeyFrame(ByteView aNsdu, TransportKey& aKey) {
+  nwk::ApsFrame frame;
+  if (nwk::ParseApsFrame(aNsdu, frame) != Error::kNone || frame.header.frameType != nwk::ApsFrameType::kCommand ||
+      frame.payload.size == 0 || frame.payload.data[0] != kApsCommandTransportKey) {
+    return Error::kNotFound;
+  }
+  ByteReader reader(frame.payload);
+  uint8_t id = 0;
+  uint8_t type = 0;
+  BSN_RETURN_IF_ERROR(reader.ReadUint8(id));
+  BSN_RETURN_IF_ERROR(reader.ReadUint8(type));
+  if (type != kKeyTypeStandardNetworkKey || frame.header.security) return Error::kParse;
+  BSN_RETURN_IF_ERROR(reader.ReadBytes(aKey.key, sizeof(aKey.key)));
+  BSN_RETURN_IF_ERROR(reader.ReadUint8(aKey.sequenceNumber));
+  BSN_RETURN_IF_ERROR(reader.ReadUint64Le(aKey.destinationIeee));
+  BSN_RETURN_IF_ERROR(reader.ReadUint64Le(aKey.sourceIeee));
+  return reader.AtEnd() ? Error::kNone : Error::kParse;
+}
+
+}  // namespace bsn::coordinator

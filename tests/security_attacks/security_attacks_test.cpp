@@ -1,0 +1,380 @@
+// Attack scenarios against the secured network (issue 10 item 3), virtual
+// time: a rogue radio spoofs a legit node's address, replays and tampers
+// with recorded frames, floods association and data requests at 200
+// frames/s and jams. In every case none of its data reaches the host as
+// samples, the coordinator's counters show the rejections, and the legit
+// nodes keep delivering.
+#include <cstdio>
+
+#include "bsn/app/profile_ids.hpp"
+#include "bsn/crypto/software_aes_engine.hpp"
+#include "bsn/mac/frame.hpp"
+#include "bsn/mac/security/frame_ccm.hpp"
+#include "bsn/nwk/aps_frame.hpp"
+#include "bsn/nwk/nwk_frame.hpp"
+#include "secure_network.hpp"
+
+namespace bsn::security_test {
+namespace {
+
+// What a rogue would like the host to take as sensor data: a BSN-profile
+// APS frame to the coordinator's endpoint carrying a marker.
+constexpr uint8_t kMarker[] = {'R', 'O', 'G', 'U', 'E', '-', 'D', 'A', 'T', 'A', '!', '!'};
+
+std::vector<uint8_t> RogueNwkPayload(uint16_t aSpoofedSource, uint8_t aSequence) {
+  uint8_t aps[64] = {};
+  ByteWriter apsWriter(aps, sizeof(aps));
+  nwk::ApsHeader header;
+  header.dstEndpoint = app::kCoordinatorEndpoint;
+  header.cluster = static_cast<uint16_t>(app::ClusterId::kOrientationBatch);
+  header.profile = app::kProfileId;
+  header.srcEndpoint = app::kNodeEndpoint;
+  header.counter = aSequence;
+  EXPECT_EQ(nwk::WriteApsFrame(header, ByteView(kMarker, sizeof(kMarker)), apsWriter), Error::kNone);
+  uint8_t nsdu[100] = {};
+  ByteWriter writer(nsdu, sizeof(nsdu));
+  nwk::NwkHeader nwkHeader;
+  nwkHeader.dst = 0x0000;
+  nwkHeader.src = aSpoofedSource;
+  nwkHeader.radius = 1;
+  nwkHeader.seq = aSequence;
+  EXPECT_EQ(nwk::WriteNwkFrame(nwkHeader, apsWriter.Written(), writer), Error::kNone);
+  return std::vector<uint8_t>(nsdu, nsdu + writer.Length());
+}
+
+mac::Frame RogueDataFrame(uint16_t aPan, uint16_t aSource, uint8_t aSequence, const std::vector<uint8_t>& aPayload) {
+  mac::Frame frame;
+  frame.type = static_cast<uint8_t>(mac::FrameType::kData);
+  frame.ackRequest = true;
+  frame.panIdCompression = true;
+  frame.sequence = aSequence;
+  frame.dstPanId = aPan;
+  frame.dst = mac::MacAddress::Short(0x0000);
+  frame.srcPanId = aPan;
+  frame.src = mac::MacAddress::Short(aSource);
+  frame.payload = ByteView(aPayload.data(), aPayload.size());
+  return frame;
+}
+
+// aFrame secured as the network would (ENC-MIC-32, the network key's id)
+// under aKey, as if sent by aSource with frame counter aCounter.
+std::vector<uint8_t> SecuredAs(const uint8_t aKey[16], uint64_t aSource, uint32_t aCounter, mac::Frame aFrame) {
+  crypto::SoftwareAesEngine aes;
+  aFrame.securityEnabled = true;
+  aFrame.security.level = mac::SecurityLevel::kEncMic32;
+  aFrame.security.keyIdMode = mac::KeyIdMode::kIndex;
+  aFrame.security.keyIndex = mac::kNetworkKeyIndex;
+  aFrame.security.frameCounter = aCounter;
+  std::vector<uint8_t> psdu(127);
+  size_t length = 0;
+  EXPECT_EQ(mac::WriteSecuredFrame(aes, aKey, aSource, aFrame, MutableByteView(psdu.data(), psdu.size()), length),
+            Error::kNone);
+  psdu.resize(length);
+  return psdu;
+}
+
+std::vector<uint8_t> Written(const mac::Frame& aFrame) {
+  std::vector<uint8_t> psdu(127);
+  ByteWriter writer(psdu.data(), psdu.size());
+  EXPECT_EQ(mac::WriteFrame(aFrame, writer), Error::kNone);
+  psdu.resize(writer.Length());
+  return psdu;
+}
+
+// The legit nodes' secured data frames the rogue recorded (to the coordinator).
+std::vector<std::vector<uint8_t>> RecordedDataFrames(const Rogue& aRogue) {
+  std::vector<std::vector<uint8_t>> out;
+  for (const auto& psdu : aRogue.heard) {
+    mac::Frame frame;
+    if (mac::ParseFrame(ByteView(psdu.data(), psdu.size()), frame) != Error::kNone) continue;
+    if (frame.IsData() && frame.securityEnabled && frame.dst.IsShort() && frame.dst.shortAddress == 0x0000 &&
+        frame.payload.size > 20) {
+      out.push_back(psdu);
+    }
+  }
+  return out;
+}
+
+// Runs the network for aDuration with aAttack called every aPeriod.
+template <typename Attack>
+void RunAttack(SecureNetwork& aNet, TimeUs aDuration, TimeUs aPeriod, Attack aAttack) {
+  const TimeUs end = aNet.mScheduler.Now() + aDuration;
+  uint32_t i = 0;
+  while (aNet.mScheduler.Now() < end) {
+    aAttack(i++);
+    aNet.mScheduler.RunFor(aPeriod);
+  }
+}
+
+// Delivery of every node since the last mark, after letting batches in
+// flight arrive.
+void ExpectAllDelivered(SecureNetwork& aNet, double aPercent, const char* aWhat) {
+  aNet.Mark();
+  aNet.Settle();
+  const auto view = aNet.DecodeHost();
+  for (size_t i = 0; i < aNet.mNodes.size(); ++i) {
+    const auto& mac = aNet.mNodes[i]->Mac().Counters();
+    std::printf("%s: node %zu delivered %.2f%% (MAC: %u sent, %u retries, %u no-ack, %u channel access failures; app send failures %u)\n", aWhat, i,
+                aNet.DeliveryPercent(view, i), mac.txSuccess, mac.txRetries, mac.txNoAck, mac.txChannelAccessFailures,
+                aNet.mNodes[i]->App().GetCounters().sendFailures);
+  }
+  for (size_t i = 0; i < aNet.mNodes.size(); ++i) {
+    if (aPercent > 0.0) EXPECT_TRUE(aNet.mNodes[i]->IsJoined()) << "node " << i;
+    EXPECT_GE(aNet.DeliveryPercent(view, i), aPercent) << "node " << i;
+  }
+}
+
+TEST(SecureNetworkTest, CommissionedNodesJoinStreamAndTheKeyIsNeverOnAirInClear) {
+  SecureNetwork net(3);
+  net.Start(6 * kSecond);
+  ExpectAllDelivered(net, 99.0, "secured network");
+  for (auto& node : net.mNodes) {
+    EXPECT_TRUE(node->Security().HasNetworkKey());
+    EXPECT_EQ(node->Security().Counters().keysInstalled, 1u);
+  }
+  EXPECT_EQ(net.mCoordinator.Security()->Counters().admittedByInstallCode, 3u);
+  // The network key went out under each node's link key, nowhere in clear.
+  ASSERT_FALSE(net.mRogue.heard.empty());
+  const uint8_t* key = net.NetworkKey();
+  size_t linkKeyFrames = 0;
+  for (const auto& psdu : net.mRogue.heard) {
+    EXPECT_FALSE(SecureNetwork::Contains(psdu, key, 16));
+    mac::Frame frame;
+    if (mac::ParseFrame(ByteView(psdu.data(), psdu.size()), frame) != Error::kNone) continue;
+    // Every data frame is secured, at ENC-MIC-32 or stronger.
+    if (frame.IsData()) {
+      EXPECT_TRUE(frame.securityEnabled);
+      EXPECT_TRUE(mac::SecurityLevelAtLeast(frame.security.level, mac::SecurityLevel::kEncMic32));
+    }
+    if (frame.securityEnabled && frame.security.keyIdMode == mac::KeyIdMode::kSource8) ++linkKeyFrames;
+  }
+  EXPECT_GE(linkKeyFrames, 3u);  // At least each node's association poll and its key transport.
+  EXPECT_FALSE(SecureNetwork::Contains(net.mSink.bytes, key, 16));  // Nor on the host link.
+}
+
+TEST(SecureNetworkTest, UncommissionedNodeIsRefusedAndWrongInstallCodeNeverDelivers) {
+  SecureNetwork net(2);
+  // Node 0 is commissioned with a wrong install code (valid CRC, other key),
+  // node 1 not at all.
+  uint8_t wrong[coordinator::kInstallCodeLength];
+  sim::MakeSimulatedInstallCode(0xdeadbeefULL, wrong);
+  ASSERT_EQ(net.mCoordinator.App().CommissionNode(net.mIeee[0], ByteView(wrong, sizeof(wrong))), Error::kNone);
+  // A code with a bad CRC is refused outright.
+  wrong[3] ^= 1;
+  EXPECT_EQ(net.mCoordinator.App().CommissionNode(net.mIeee[1], ByteView(wrong, sizeof(wrong))), Error::kInvalidArgs);
+  net.Start(5 * kSecond, false);
+  const auto view = net.DecodeHost();
+  EXPECT_TRUE(view.samples.empty());
+  EXPECT_EQ(net.mNodes[0]->App().GetCounters().samplesTaken, 0u);
+  EXPECT_FALSE(net.mNodes[0]->Security().HasNetworkKey());
+  EXPECT_FALSE(net.mNodes[1]->IsJoined());
+  EXPECT_GE(net.mCoordinator.App().Counters().joinsRefused, 2u);         // Node 1, retrying.
+  EXPECT_GE(net.CoordinatorSecurityCounters().securityError, 1u);        // Node 0's polls under its wrong link key.
+}
+
+TEST(SecurityAttackTest, SpoofedDataFramesWithALegitAddressNeverReachTheHost) {
+  SecureNetwork net(3);
+  net.Start();
+  net.Mark();
+  const uint16_t victim = net.mNodes[1]->ShortAddress();
+  const uint16_t pan = net.mCoordinator.App().PanId();
+  const auto before = net.CoordinatorSecurityCounters();
+  const uint8_t guessedKey[16] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
+  RunAttack(net, 3 * kSecond, 20000, [&](uint32_t aI) {
+    const std::vector<uint8_t> payload = RogueNwkPayload(victim, static_cast<uint8_t>(aI));
+    mac::Frame frame = RogueDataFrame(pan, victim, static_cast<uint8_t>(aI), payload);
+    if (aI % 2 == 0) {
+      net.mRogue.Send(Written(frame));  // In clear.
+    } else {
+      // Secured as the network would, under a guessed key and a high counter.
+      net.mRogue.Send(SecuredAs(guessedKey, net.mIeee[1], 1000000 + aI, frame));
+    }
+  });
+  ExpectAllDelivered(net, 99.0, "spoof");
+  const auto& after = net.CoordinatorSecurityCounters();
+  EXPECT_FALSE(SecureNetwork::Contains(net.mSink.bytes, kMarker, sizeof(kMarker)));
+  const uint32_t sent = net.mRogue.sent;
+  const uint32_t refusedClear = after.improperSecurityLevel - before.improperSecurityLevel;
+  const uint32_t micFailures = after.securityError - before.securityError;
+  std::printf("spoof: sent %u, refused unsecured %u, MIC failures %u\n", sent, refusedClear, micFailures);
+  EXPECT_GE(refusedClear + micFailures, sent * 9 / 10);  // Some collide with legit traffic.
+  EXPECT_GE(micFailures, 1u);
+  EXPECT_GE(refusedClear, 1u);
+}
+
+TEST(SecurityAttackTest, ReplayedAndTamperedFramesAreRejectedAndCounted) {
+  SecureNetwork net(3);
+  net.Start();
+  const auto recorded = RecordedDataFrames(net.mRogue);
+  ASSERT_GE(recorded.size(), 20u);
+  net.Mark();
+  const auto before = net.CoordinatorSecurityCounters();
+  const uint32_t replaysBefore = net.mCoordinator.Mac().Counters().rxReplays;
+  RunAttack(net, 3 * kSecond, 20000, [&](uint32_t aI) {
+    std::vector<uint8_t> psdu = recorded[aI % recorded.size()];
+    if (aI % 2 == 1) {
+      psdu[psdu.size() - 8] ^= 0x40;  // A ciphertext bit (before the 4-octet MIC and FCS).
+      Refcs(psdu);
+    }
+    net.mRogue.Send(psdu);
+  });
+  ExpectAllDelivered(net, 99.0, "replay/tamper");
+  const auto& after = net.CoordinatorSecurityCounters();
+  const uint32_t replays = after.counterError - before.counterError;
+  const uint32_t micFailures = after.securityError - before.securityError;
+  std::printf("replay/tamper: sent %u, replays refused %u, MIC failures %u\n", net.mRogue.sent, replays, micFailures);
+  // A tampered old frame fails the replay check first (its counter is old).
+  EXPECT_GE(replays + micFailures, net.mRogue.sent * 9 / 10);
+  EXPECT_EQ(net.mCoordinator.Mac().Counters().rxReplays - replaysBefore, replays);
+  const auto view = net.DecodeHost();
+  for (size_t i = 0; i < net.mNodes.size(); ++i) {
+    // Nothing counted twice: the host never has more samples than were taken.
+    const auto it = view.samples.find(net.mNodes[i]->ShortAddress());
+    ASSERT_NE(it, view.samples.end());
+    EXPECT_LE(it->second, net.mNodes[i]->App().GetCounters().samplesTaken);
+  }
+}
+
+TEST(SecurityAttackTest, TamperedFreshFramesFailTheMic) {
+  SecureNetwork net(2);
+  net.Start();
+  // The rogue takes a recorded frame, raises its frame counter above the
+  // node's (so the replay check passes) and flips a bit: the MIC decides.
+  const auto recorded = RecordedDataFrames(net.mRogue);
+  ASSERT_FALSE(recorded.empty());
+  net.Mark();
+  const auto before = net.CoordinatorSecurityCounters();
+  RunAttack(net, 2 * kSecond, 20000, [&](uint32_t aI) {
+    std::vector<uint8_t> psdu = recorded[aI % recorded.size()];
+    mac::Frame frame;
+    ASSERT_EQ(mac::ParseFrame(ByteView(psdu.data(), psdu.size()), frame), Error::kNone);
+    const size_t counterAt = frame.headerLength - 5;  // Aux header: control, counter (4), key index.
+    psdu[counterAt + 3] = 0x7f;                       // Counter far ahead.
+    psdu[counterAt + 2] = static_cast<uint8_t>(aI);
+    Refcs(psdu);
+    net.mRogue.Send(psdu);
+  });
+  ExpectAllDelivered(net, 99.0, "tamper");
+  const uint32_t micFailures = net.CoordinatorSecurityCounters().securityError - before.securityError;
+  std::printf("tamper: sent %u, MIC failures %u\n", net.mRogue.sent, micFailures);
+  EXPECT_GE(micFailures, net.mRogue.sent * 9 / 10);
+  // Per device: the victims' descriptors carry the MIC failures.
+  uint32_t perDevice = 0;
+  const mac::SecurityTables& tables = net.CoordinatorSecurity().Tables();
+  for (uint8_t h = 0; h < tables.DeviceCount(); ++h) perDevice += tables.GetDevice(h)->micFailures;
+  EXPECT_GE(perDevice, micFailures);
+  // (Delivery above: the genuine nodes' counters were not pushed ahead by the forgeries.)
+}
+
+TEST(SecurityAttackTest, AssociationAndDataRequestFloodAt200FramesPerSecond) {
+  SecureNetwork net(3);
+  net.Start();
+  const uint16_t pan = net.mCoordinator.App().PanId();
+  const uint32_t refusedBefore = net.mCoordinator.App().Counters().joinsRefused;
+  const auto before = net.CoordinatorSecurityCounters();
+  net.Mark();
+  uint32_t associations = 0;
+  RunAttack(net, 4 * kSecond, 5000, [&](uint32_t aI) {  // 200 frames/s.
+    mac::Frame frame;
+    frame.type = static_cast<uint8_t>(mac::FrameType::kCommand);
+    frame.ackRequest = true;
+    frame.sequence = static_cast<uint8_t>(aI);
+    frame.dstPanId = pan;
+    frame.dst = mac::MacAddress::Short(0x0000);
+    if (aI % 2 == 0) {
+      // Association request from a new made-up device each time.
+      frame.srcPanId = 0xffff;
+      frame.src = mac::MacAddress::Extended(0x00124b00dead0000ULL + aI);
+      frame.command.id = mac::CommandId::kAssociationRequest;
+      frame.command.capability = mac::CapabilityInfo::FromByte(0x80);
+      ++associations;
+    } else {
+      // Data request (poll) in clear, claiming a legit node's address.
+      frame.panIdCompression = true;
+      frame.srcPanId = pan;
+      frame.src = mac::MacAddress::Short(net.mNodes[aI % 3]->ShortAddress());
+      frame.command.id = mac::CommandId::kDataRequest;
+    }
+    net.mRogue.Send(Written(frame));
+  });
+  ExpectAllDelivered(net, 99.0, "flood");  // Delivery during the flood.
+  const uint32_t refused = net.mCoordinator.App().Counters().joinsRefused - refusedBefore;
+  const uint32_t pollsRefused =
+      net.CoordinatorSecurityCounters().improperSecurityLevel - before.improperSecurityLevel;
+  std::printf("flood: sent %u (%u association requests), associations denied %u, polls refused %u\n",
+              net.mRogue.sent, associations, refused, pollsRefused);
+  EXPECT_GE(net.mRogue.sent, 790u);
+  EXPECT_GE(refused, associations * 9 / 10);
+  EXPECT_GE(pollsRefused, (net.mRogue.sent - associations) * 8 / 10);  // Some collide with legit frames.
+  EXPECT_EQ(net.mCoordinator.App().Nodes().Count(), 3u);  // No rogue in the node table.
+}
+
+TEST(SecurityAttackTest, JammingLosesFramesButInjectsNothing) {
+  SecureNetwork net(3);
+  net.Start();
+  const uint32_t fcsBefore = net.mCoordinator.Mac().Counters().rxFcsErrors;
+  const uint32_t framesBefore = net.mCoordinator.App().Counters().framesReceived;
+  // 1 s of back-to-back 127-octet garbage (4.1 ms on air each).
+  std::vector<uint8_t> noise(127);
+  Rng rng(99, 1);
+  RunAttack(net, kSecond, 4600, [&](uint32_t) {
+    for (uint8_t& octet : noise) octet = static_cast<uint8_t>(rng.NextUint32());
+    std::memcpy(noise.data() + 40, kMarker, sizeof(kMarker));
+    net.mRogue.Send(noise);
+  });
+  const uint32_t framesDuring = net.mCoordinator.App().Counters().framesReceived - framesBefore;
+  net.mScheduler.RunFor(2 * kSecond);
+  const uint32_t framesAfter = net.mCoordinator.App().Counters().framesReceived - framesBefore - framesDuring;
+  std::printf("jam: sent %u, coordinator FCS errors %u, frames during 1 s jam %u, in the 2 s after %u\n",
+              net.mRogue.sent, net.mCoordinator.Mac().Counters().rxFcsErrors - fcsBefore, framesDuring,
+              framesAfter);
+  EXPECT_GE(net.mRogue.sent, 200u);
+  EXPECT_FALSE(SecureNetwork::Contains(net.mSink.bytes, kMarker, sizeof(kMarker)));
+  EXPECT_GT(net.mCoordinator.Mac().Counters().rxFcsErrors, fcsBefore);
+  // Streaming resumes: the nodes are still joined and frames flow again.
+  for (auto& node : net.mNodes) EXPECT_TRUE(node->IsJoined());
+  EXPECT_GE(framesAfter, 3u * 2u * 5u * 8u / 10u);  // 3 nodes x 2 s x 5 batches/s (50 Hz, 10 per batch)
+}
+
+TEST(SecurityAttackTest, RemovedNodeIsRevokedAndItsFramesRefused) {
+  SecureNetwork net(3);
+  net.Start();
+  const uint16_t removed = net.mNodes[2]->ShortAddress();
+  const uint16_t pan = net.mCoordinator.App().PanId();
+  const uint64_t samplesBefore = net.DecodeHost().samples.at(removed);
+  net.Mark();
+  const auto before = net.CoordinatorSecurityCounters();
+  const uint32_t refusedBefore = net.mCoordinator.App().Counters().joinsRefused;
+  net.mCoordinator.App().RemoveNode(net.mIeee[2]);
+  // A removed node that ignores the leave request and keeps sending with
+  // the key it holds (forged here with the real network key, its own
+  // address and fresh frame counters): refused, the key is blacklisted for it.
+  uint8_t networkKey[16];
+  std::memcpy(networkKey, net.NetworkKey(), sizeof(networkKey));
+  RunAttack(net, 2 * kSecond, 20000, [&](uint32_t aI) {
+    const std::vector<uint8_t> payload = RogueNwkPayload(removed, static_cast<uint8_t>(aI));
+    const mac::Frame frame = RogueDataFrame(pan, removed, static_cast<uint8_t>(aI), payload);
+    net.mRogue.Send(SecuredAs(networkKey, net.mIeee[2], 5000000 + aI, frame));
+  });
+  // It tries to come back: refused.
+  IgnoreError(net.mNodes[2]->Join());
+  net.mScheduler.RunFor(kSecond);
+  ExpectAllDelivered(net, 0.0, "revocation");
+  const auto view = net.DecodeHost();
+  const uint32_t unavailable = net.CoordinatorSecurityCounters().unavailableKey - before.unavailableKey;
+  const uint32_t refused = net.mCoordinator.App().Counters().joinsRefused - refusedBefore;
+  std::printf("revocation: forged frames sent %u, refused as UNAVAILABLE_KEY %u, rejoins refused %u\n",
+              net.mRogue.sent, unavailable, refused);
+  // Not one more sample from it, nor the forged data.
+  EXPECT_EQ(view.samples.at(removed), samplesBefore);
+  EXPECT_FALSE(SecureNetwork::Contains(net.mSink.bytes, kMarker, sizeof(kMarker)));
+  EXPECT_GE(unavailable, net.mRogue.sent * 9 / 10);
+  EXPECT_FALSE(net.mCoordinator.Security()->IsCommissioned(net.mIeee[2]));
+  EXPECT_EQ(net.mCoordinator.App().Nodes().Count(), 2u);
+  EXPECT_GE(refused, 1u);  // It tried to come back and was refused.
+  // The others carry on.
+  for (size_t i = 0; i < 2; ++i) EXPECT_GE(net.DeliveryPercent(view, i), 99.0);
+}
+
+}  // namespace
+}  // namespace bsn::security_test
