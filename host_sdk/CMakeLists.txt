@@ -21,6 +21,8 @@ add_library(bsn_host STATIC
   src/node_command.cpp
   src/synthetic_stream.cpp
   src/stream.cpp
+  src/stream_merger.cpp
+  src/merged_stream.cpp
   src/replay.cpp
   src/export.cpp
   src/stats_json.cpp

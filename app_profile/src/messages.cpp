@@ -240,6 +240,11 @@ Error ValidateHostCommand(const bsn_HostCommand& aCommand) {
     }
     return ValidateCommand(aCommand.action.forward_command.command);
   }
+  if (aCommand.which_action == bsn_HostCommand_commission_node_tag) {
+    // An install code is 6, 8, 12 or 16 octets plus its 2-octet CRC.
+    const pb_size_t length = aCommand.action.commission_node.install_code.size;
+    return (length == 8 || length == 10 || length == 14 || length == 18) ? Error::kNone : Error::kInvalidArgs;
+  }
   return Error::kNone;
 }
 

@@ -271,6 +271,11 @@ class HostLinkDecoder::Impl {
     update.recordsSent = aStatus.counters.records_sent;
     update.recordsDropped = aStatus.counters.records_dropped;
     update.malformedDropped = aStatus.counters.malformed_dropped;
+    update.securityRejected = aStatus.counters.security_rejected;
+    update.micFailures = aStatus.counters.mic_failures;
+    update.replays = aStatus.counters.replays;
+    update.unknownKey = aStatus.counters.unknown_key;
+    update.joinsRefused = aStatus.counters.joins_refused;
     for (pb_size_t i = 0; i < aStatus.nodes_count; ++i) {
       const bsn_NodeEntry& entry = aStatus.nodes[i];
       CoordinatorNode node;

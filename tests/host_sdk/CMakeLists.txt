@@ -20,3 +20,5 @@ bsn_add_test(host_sdk_fast_parse_test SOURCES fast_parse_test.cpp LIBS bsn_host)
 target_include_directories(host_sdk_fast_parse_test PRIVATE ${PROJECT_SOURCE_DIR}/host_sdk/src)
 # A node in the compact (delta) orientation mode decoded by the host.
 bsn_add_test(host_sdk_node_delta_test SOURCES node_delta_stream_test.cpp LIBS bsn_host bsn_node_app bsn_stack_sim)
+# Several coordinators merged into one host time base (bench/host_sdk's multichannel core).
+bsn_add_test(host_sdk_merge_test SOURCES stream_merger_test.cpp LIBS bsn_host bsn_multichannel_bench)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bsn/commands.hpp"
+#include "multichannel_bench.hpp"
 #include "node_benches.hpp"
 #include "sync_bench.hpp"
 
@@ -52,6 +53,11 @@ std::vector<BenchEntry> AllBenchmarks() {
   entries.push_back({"sync", "network time alignment of 24 nodes to beacon SFD timestamps, 10 min virtual",
                      [](const BenchArgs& aArgs, std::ostream& aOut) {
                        return bench::PrintSyncBench(bench::SyncBenchOptions{}, aArgs.json, aOut);
+                     }});
+  // bench/host_sdk (issue 9): 3 coordinators x 24 nodes merged into one host time base.
+  entries.push_back({"multichannel", "3 coordinators x 24 nodes at 100 Hz (+/-50 ppm, 20 ms jitter) merged by the host SDK; alignment vs truth",
+                     [](const BenchArgs& aArgs, std::ostream& aOut) {
+                       return bench::PrintMultichannelBench(bench::MultichannelOptions{}, aArgs.json, aOut);
                      }});
   // Other areas: add their entries here.
   return entries;

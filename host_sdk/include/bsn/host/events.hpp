@@ -136,6 +136,12 @@ struct CoordinatorStatusUpdate {
   uint32_t recordsSent = 0;
   uint32_t recordsDropped = 0;
   uint32_t malformedDropped = 0;
+  // MAC security and admission (CoordinatorCounters 7-11).
+  uint32_t securityRejected = 0;
+  uint32_t micFailures = 0;
+  uint32_t replays = 0;
+  uint32_t unknownKey = 0;
+  uint32_t joinsRefused = 0;
   std::vector<CoordinatorNode> nodes;
 };
 
