@@ -87,9 +87,12 @@ class SecureNetwork {
       config.app.rateHz = 50;
       config.app.label = "node";
       const double angle = 0.9 * static_cast<double>(i);
+      mFlash.push_back(std::make_unique<sim::SimFlash>());
+      config.frameCounterStore = mFlash.back().get();
       mIeee.push_back(config.ieeeAddress);
-      mNodes.push_back(std::make_unique<sim::NodeDevice>(
-          mScheduler, mMedium, phy::Position{0.8 * std::cos(angle), 0.8 * std::sin(angle), 0.3}, mTruth, config));
+      mConfigs.push_back(config);
+      mPositions.push_back(phy::Position{0.8 * std::cos(angle), 0.8 * std::sin(angle), 0.3});
+      mNodes.push_back(std::make_unique<sim::NodeDevice>(mScheduler, mMedium, mPositions.back(), mTruth, config));
       EXPECT_EQ(mNodes.back()->SecurityStatus(), Error::kNone);
     }
   }
@@ -111,6 +114,16 @@ class SecureNetwork {
       mScheduler.RunFor(29000);
     }
     mScheduler.RunUntil(aUntil);
+  }
+
+  // Power-cycles node aIndex: a new NodeDevice with the same install code
+  // and, if aKeepFlash, the same frame counter store; it joins again.
+  void RebootNode(size_t aIndex, bool aKeepFlash) {
+    mNodes[aIndex].reset();
+    sim::NodeDeviceConfig config = mConfigs[aIndex];
+    if (!aKeepFlash) config.frameCounterStore = nullptr;
+    mNodes[aIndex] = std::make_unique<sim::NodeDevice>(mScheduler, mMedium, mPositions[aIndex], mTruth, config);
+    IgnoreError(mNodes[aIndex]->Join());
   }
 
   // Host side: orientation samples per short address, and every NodeFrame
@@ -184,6 +197,9 @@ class SecureNetwork {
   coordinator::CoordinatorDevice mCoordinator;
   std::vector<std::unique_ptr<sim::NodeDevice>> mNodes;
   std::vector<uint64_t> mIeee;
+  std::vector<std::unique_ptr<sim::SimFlash>> mFlash;
+  std::vector<sim::NodeDeviceConfig> mConfigs;
+  std::vector<phy::Position> mPositions;
   Rogue mRogue;
   std::vector<uint64_t> mFrom, mTo;
 };

@@ -172,6 +172,34 @@ TEST(SecureNetworkTest, UncommissionedNodeIsRefusedAndWrongInstallCodeNeverDeliv
   EXPECT_GE(net.CoordinatorSecurityCounters().securityError, 1u);        // Node 0's polls under its wrong link key.
 }
 
+TEST(SecureNetworkTest, RebootedNodeWithItsFrameCounterStoreIsAdmittedAgain) {
+  SecureNetwork net(2);
+  net.Start();
+  const uint32_t replaysBefore = net.CoordinatorSecurityCounters().counterError;
+  net.RebootNode(0, true);
+  net.mScheduler.RunFor(2 * kSecond);
+  ASSERT_TRUE(net.mNodes[0]->IsJoined());
+  ASSERT_TRUE(net.mNodes[0]->Security().HasNetworkKey());
+  EXPECT_EQ(net.CoordinatorSecurityCounters().counterError, replaysBefore);  // Resumed above its old counters.
+  net.Mark();
+  net.mScheduler.RunFor(2 * kSecond);
+  ExpectAllDelivered(net, 99.0, "after reboot");
+}
+
+TEST(SecureNetworkTest, RebootedNodeThatLostItsFrameCounterIsRefusedAsAReplay) {
+  // Without its store a node restarts at counter 0: every frame is below
+  // what the coordinator saw, so it is refused (the coordinator does not
+  // reset counters on re-admission: a spoofed association request would
+  // then reopen the replay window).
+  SecureNetwork net(2);
+  net.Start();
+  const uint32_t replaysBefore = net.CoordinatorSecurityCounters().counterError;
+  net.RebootNode(0, false);
+  net.mScheduler.RunFor(2 * kSecond);
+  EXPECT_FALSE(net.mNodes[0]->Security().HasNetworkKey());
+  EXPECT_GT(net.CoordinatorSecurityCounters().counterError, replaysBefore);
+}
+
 TEST(SecurityAttackTest, SpoofedDataFramesWithALegitAddressNeverReachTheHost) {
   SecureNetwork net(3);
   net.Start();

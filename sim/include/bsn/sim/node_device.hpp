@@ -9,6 +9,8 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <vector>
 
 #include "bsn/coordinator/joiner_security.hpp"
 #include "bsn/coordinator/mac_nwk_adapter.hpp"
@@ -37,6 +39,30 @@ class SimBoard final : public node::NodeBoard {
   void Reboot() override { ++mReboots; }
   uint16_t GetBatteryMv() const override { return 3900; }
   uint32_t mReboots = 0;
+};
+
+// A simulated node's flash for its frame counter: give the same one to the
+// NodeDevice that replaces a rebooted node (NodeDeviceConfig::
+// frameCounterStore), so the new one resumes above every counter sent.
+class SimFlash final : public mac::NonVolatileStore {
+ public:
+  Error Read(uint16_t aKey, MutableByteView aOut, size_t& aLength) override {
+    const auto it = mRecords.find(aKey);
+    if (it == mRecords.end()) return Error::kNotFound;
+    if (it->second.size() > aOut.size) return Error::kNoBufs;
+    for (size_t i = 0; i < it->second.size(); ++i) aOut.data[i] = it->second[i];
+    aLength = it->second.size();
+    return Error::kNone;
+  }
+  Error Write(uint16_t aKey, ByteView aData) override {
+    mRecords[aKey].assign(aData.data, aData.data + aData.size);
+    ++writes;
+    return Error::kNone;
+  }
+  uint32_t writes = 0;
+
+ private:
+  std::map<uint16_t, std::vector<uint8_t>> mRecords;
 };
 
 enum class NodeSecurityMode : uint8_t {
