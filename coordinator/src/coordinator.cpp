@@ -302,6 +302,14 @@ void Coordinator::SendStatus(bool aWithNodes) {
   mStatus.counters.malformed_dropped = mCounters.malformedDropped;
   mStatus.counters.host_commands = mCounters.hostCommands;
   mStatus.counters.host_frames_damaged = mDeframer.GetCounters().DamagedTotal() + mCounters.hostRecordsMalformed;
+  mStatus.counters.joins_refused = mCounters.joinsRefused;
+  if (mSecurity != nullptr) {
+    const mac::SecurityCounters& security = mSecurity->Security().Counters();
+    mStatus.counters.security_rejected = security.RxRejected();
+    mStatus.counters.mic_failures = security.securityError;
+    mStatus.counters.replays = security.counterError;
+    mStatus.counters.unknown_key = security.unavailableKey;
+  }
   mStatus.nodes_count = 0;
   if (aWithNodes) {
     for (const NodeRecord& record : mNodes) {
@@ -344,6 +352,26 @@ void Coordinator::HandleHostRecord(const app::HostLinkRecord& aRecord) {
   ExecuteHostCommand(command);
 }
 
+bsn_AckStatus Coordinator::ExecuteCommission(const bsn_CommissionNode& aCommission) {
+  switch (CommissionNode(aCommission.ieee_address,
+                         ByteView(aCommission.install_code.bytes, aCommission.install_code.size))) {
+    case Error::kNone: return bsn_AckStatus_ACK_STATUS_OK;
+    case Error::kInvalidState: return bsn_AckStatus_ACK_STATUS_UNSUPPORTED;  // Built without security.
+    case Error::kNoBufs: return bsn_AckStatus_ACK_STATUS_BUSY;
+    default: return bsn_AckStatus_ACK_STATUS_INVALID_ARGUMENT;  // Length or CRC.
+  }
+}
+
+bsn_AckStatus Coordinator::ExecuteRemove(const bsn_RemoveNode& aRemove) {
+  const uint64_t ieee = aRemove.ieee_address;
+  bool listed = false;
+  for (size_t i = 0; i < mConfig.allowListCount; ++i) listed = listed || mConfig.allowList[i] == ieee;
+  const bool known = listed || mNodes.FindByIeee(ieee) != nullptr ||
+                     (mSecurity != nullptr && mSecurity->IsCommissioned(ieee));
+  RemoveNode(ieee);  // Revokes even a device we only heard of.
+  return known ? bsn_AckStatus_ACK_STATUS_OK : bsn_AckStatus_ACK_STATUS_UNKNOWN_NODE;
+}
+
 void Coordinator::ExecuteHostCommand(const bsn_HostCommand& aCommand) {
   bsn_AckStatus status = bsn_AckStatus_ACK_STATUS_UNSUPPORTED;
   bool sendTable = false;
@@ -360,6 +388,12 @@ void Coordinator::ExecuteHostCommand(const bsn_HostCommand& aCommand) {
       break;
     case bsn_HostCommand_set_channel_tag:
       status = ExecuteSetChannel(aCommand.action.set_channel);
+      break;
+    case bsn_HostCommand_commission_node_tag:
+      status = ExecuteCommission(aCommand.action.commission_node);
+      break;
+    case bsn_HostCommand_remove_node_tag:
+      status = ExecuteRemove(aCommand.action.remove_node);
       break;
     default:
       status = bsn_AckStatus_ACK_STATUS_INVALID_ARGUMENT;  // No action at all.

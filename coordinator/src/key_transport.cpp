@@ -19,10 +19,11 @@ uint16_t CalculateInstallCodeCrc(ByteView aBytes) {
 }
 
 Error DeriveLinkKey(crypto::AesEngine& aAes, ByteView aInstallCode, uint8_t aLinkKey[crypto::kAesKeySize]) {
-  if (aInstallCode.size != kInstallCodeLength) return Error::kInvalidArgs;
-  const uint16_t crc = CalculateInstallCodeCrc(ByteView(aInstallCode.data, kInstallCodeKeyLength));
-  if (aInstallCode.data[kInstallCodeKeyLength] != static_cast<uint8_t>(crc) ||
-      aInstallCode.data[kInstallCodeKeyLength + 1] != static_cast<uint8_t>(crc >> 8)) {
+  if (!IsInstallCodeLength(aInstallCode.size)) return Error::kInvalidArgs;
+  const size_t codeLength = aInstallCode.size - 2;
+  const uint16_t crc = CalculateInstallCodeCrc(ByteView(aInstallCode.data, codeLength));
+  if (aInstallCode.data[codeLength] != static_cast<uint8_t>(crc) ||
+      aInstallCode.data[codeLength + 1] != static_cast<uint8_t>(crc >> 8)) {
     return Error::kInvalidArgs;
   }
   return crypto::AesMmoHash(aAes, aInstallCode, aLinkKey);

@@ -45,6 +45,22 @@ TEST(InstallCodeTest, BadCrcOrLengthIsRefused) {
   EXPECT_EQ(DeriveLinkKey(aes, ByteView(kInstallCode, 16), key), Error::kInvalidArgs);
 }
 
+TEST(InstallCodeTest, TheShorterZigbeeLengthsAreAccepted) {
+  crypto::SoftwareAesEngine aes;
+  uint8_t key[16] = {};
+  for (size_t length : {6u, 8u, 12u}) {
+    uint8_t code[14] = {};
+    std::copy(kInstallCode, kInstallCode + length, code);
+    const uint16_t crc = CalculateInstallCodeCrc(ByteView(code, length));
+    code[length] = static_cast<uint8_t>(crc);
+    code[length + 1] = static_cast<uint8_t>(crc >> 8);
+    EXPECT_EQ(DeriveLinkKey(aes, ByteView(code, length + 2), key), Error::kNone) << length;
+    code[length] ^= 1;
+    EXPECT_EQ(DeriveLinkKey(aes, ByteView(code, length + 2), key), Error::kInvalidArgs) << length;
+  }
+  for (size_t length : {5u, 9u, 11u, 17u, 19u}) EXPECT_FALSE(IsInstallCodeLength(length)) << length;
+}
+
 TEST(TransportKeyTest, WritesTheZigbeeLayoutAndParsesItBack) {
   TransportKey key;
   for (size_t i = 0; i < 16; ++i) key.key[i] = static_cast<uint8_t>(0xa0 + i);

@@ -8,6 +8,7 @@
 
 #include "bsn/app/profile_ids.hpp"
 #include "bsn/crypto/software_aes_engine.hpp"
+#include "bsn/host/link_encoder.hpp"
 #include "bsn/mac/frame.hpp"
 #include "bsn/mac/security/frame_ccm.hpp"
 #include "bsn/nwk/aps_frame.hpp"
@@ -198,6 +199,78 @@ TEST(SecureNetworkTest, RebootedNodeThatLostItsFrameCounterIsRefusedAsAReplay) {
   net.mScheduler.RunFor(2 * kSecond);
   EXPECT_FALSE(net.mNodes[0]->Security().HasNetworkKey());
   EXPECT_GT(net.CoordinatorSecurityCounters().counterError, replaysBefore);
+}
+
+// The commissioning flow through the host link: the host SDK encodes
+// HostCommand commission_node / remove_node, the coordinator acknowledges,
+// admits, revokes, and reports the rejections in its status.
+TEST(SecureNetworkTest, CommissioningAndRemovalThroughTheHostLink) {
+  SecureNetwork net(2);
+  host::HostLinkEncoder encoder;
+  std::vector<uint8_t> toCoordinator;
+  auto command = [&](uint16_t aSequence, auto aFill) {
+    bsn_HostCommand hostCommand = bsn_HostCommand_init_default;
+    hostCommand.sequence = aSequence;
+    aFill(hostCommand);
+    toCoordinator.clear();
+    encoder.AppendRecord(hostCommand, toCoordinator);
+    net.mCoordinator.App().FeedHostBytes(ByteView(toCoordinator.data(), toCoordinator.size()));
+  };
+  auto commission = [&](uint16_t aSequence, uint64_t aIeee, ByteView aCode) {
+    command(aSequence, [&](bsn_HostCommand& aCommand) {
+      aCommand.which_action = bsn_HostCommand_commission_node_tag;
+      aCommand.action.commission_node.ieee_address = aIeee;
+      aCommand.action.commission_node.install_code.size = static_cast<pb_size_t>(aCode.size);
+      std::memcpy(aCommand.action.commission_node.install_code.bytes, aCode.data, aCode.size);
+    });
+  };
+  for (size_t i = 0; i < 2; ++i) commission(static_cast<uint16_t>(10 + i), net.mIeee[i], net.mNodes[i]->InstallCode());
+  uint8_t bad[coordinator::kInstallCodeLength];
+  std::memcpy(bad, net.mNodes[0]->InstallCode().data, sizeof(bad));
+  bad[17] ^= 0x55;  // CRC.
+  commission(12, 0x1234, ByteView(bad, sizeof(bad)));
+  net.Start(4 * kSecond, false);
+  ExpectAllDelivered(net, 99.0, "host commissioned");
+
+  // The rogue replays a little, then the host removes node 1.
+  const auto recorded = RecordedDataFrames(net.mRogue);
+  for (size_t i = 0; i < 20 && i < recorded.size(); ++i) {
+    net.mRogue.Send(recorded[i]);
+    net.mScheduler.RunFor(10000);
+  }
+  command(13, [&](bsn_HostCommand& aCommand) {
+    aCommand.which_action = bsn_HostCommand_remove_node_tag;
+    aCommand.action.remove_node.ieee_address = net.mIeee[1];
+  });
+  command(14, [&](bsn_HostCommand& aCommand) {
+    aCommand.which_action = bsn_HostCommand_remove_node_tag;
+    aCommand.action.remove_node.ieee_address = 0x00124b00ffffffffULL;  // Never heard of.
+  });
+  net.mScheduler.RunFor(2 * kSecond);
+
+  // Acks as the host SDK decodes them, and the last status's counters.
+  std::map<uint32_t, int> acks;
+  host::CoordinatorStatusUpdate last;
+  host::HostLinkDecoder decoder([&](const host::Event& aEvent) {
+    if (const auto* ack = std::get_if<host::CommandAckUpdate>(&aEvent)) acks[ack->sequence] = ack->status;
+    if (const auto* status = std::get_if<host::CoordinatorStatusUpdate>(&aEvent)) last = *status;
+  });
+  decoder.Feed(0, ByteView(net.mSink.bytes.data(), net.mSink.bytes.size()));
+  EXPECT_EQ(acks.at(10), bsn_AckStatus_ACK_STATUS_OK);
+  EXPECT_EQ(acks.at(11), bsn_AckStatus_ACK_STATUS_OK);
+  EXPECT_EQ(acks.at(12), bsn_AckStatus_ACK_STATUS_INVALID_ARGUMENT);
+  EXPECT_EQ(acks.at(13), bsn_AckStatus_ACK_STATUS_OK);
+  EXPECT_EQ(acks.at(14), bsn_AckStatus_ACK_STATUS_UNKNOWN_NODE);
+  EXPECT_FALSE(net.mCoordinator.Security()->IsCommissioned(net.mIeee[1]));
+  EXPECT_EQ(net.mCoordinator.App().Nodes().Count(), 1u);
+  const auto& counters = net.CoordinatorSecurityCounters();
+  std::printf("host status: security_rejected %u mic_failures %u replays %u unknown_key %u joins_refused %u\n",
+              last.securityRejected, last.micFailures, last.replays, last.unknownKey, last.joinsRefused);
+  EXPECT_GE(last.replays, 15u);
+  EXPECT_LE(last.replays, counters.counterError);
+  EXPECT_GE(last.securityRejected, last.replays);
+  EXPECT_LE(last.securityRejected, counters.RxRejected());  // The status is at most 1 s old.
+  EXPECT_GE(last.securityRejected, last.micFailures + last.replays + last.unknownKey);
 }
 
 TEST(SecurityAttackTest, SpoofedDataFramesWithALegitAddressNeverReachTheHost) {

@@ -61,7 +61,8 @@ class Coordinator final : public nwk::NlmeObserver,
   // listed (it must hold the network key already).
   void SetSecurity(CoordinatorSecurity* aSecurity) { mSecurity = aSecurity; }
   CoordinatorSecurity* Security() { return mSecurity; }
-  // Commissioning (host SDK): the node's 18-octet install code.
+  // Commissioning (host SDK, HostCommand commission_node / remove_node):
+  // the node's install code (6, 8, 12 or 16 octets + CRC-16).
   // kInvalidState without security; kInvalidArgs: bad code; kNoBufs: full.
   [[nodiscard]] Error CommissionNode(uint64_t aIeee, ByteView aInstallCode);
   // Removes a node for good: its install code is deleted, its frames are
@@ -119,6 +120,8 @@ class Coordinator final : public nwk::NlmeObserver,
   bsn_AckStatus ExecutePermitJoin(const bsn_PermitJoin& aPermit);
   bsn_AckStatus ExecuteForward(const bsn_ForwardCommand& aForward);
   bsn_AckStatus ExecuteSetChannel(const bsn_SetChannel& aSetChannel);
+  bsn_AckStatus ExecuteCommission(const bsn_CommissionNode& aCommission);
+  bsn_AckStatus ExecuteRemove(const bsn_RemoveNode& aRemove);
   Error SendCommand(uint16_t aShortAddress, ByteView aPayload);
   void HandleHostRecord(const app::HostLinkRecord& aRecord);
   void ForwardNodeFrame(const nwk::ApsDataIndication& aIndication);

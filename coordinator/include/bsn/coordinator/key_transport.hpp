@@ -16,19 +16,22 @@
 
 namespace bsn::coordinator {
 
-// ZigBee install code: 16 octets (the 128-bit form of the ZigBee Base
-// Device Behavior, 13-0402 5.4.8.1.1) followed by their CRC-16, least
-// significant octet first.
+// ZigBee install code: 6, 8, 12 or 16 octets (ZigBee Base Device Behavior
+// 13-0402 5.4.8.1.1; this project's nodes use the 128-bit form) followed by
+// their CRC-16, least significant octet first.
 constexpr size_t kInstallCodeKeyLength = 16;
 constexpr size_t kInstallCodeLength = kInstallCodeKeyLength + 2;
+constexpr bool IsInstallCodeLength(size_t aLength) {
+  return aLength == 6 + 2 || aLength == 8 + 2 || aLength == 12 + 2 || aLength == 16 + 2;
+}
 
 // CRC-16/X-25 (ITU-T X.25: polynomial 0x1021 reflected, initial 0xffff,
 // final complement), the install code check value.
 uint16_t CalculateInstallCodeCrc(ByteView aBytes);
 
 // aLinkKey = AES-MMO(install code with its CRC) (13-0402 5.4.8.1.1, ZigBee
-// 05-3474 B.6). kInvalidArgs: aInstallCode is not kInstallCodeLength
-// octets or its CRC does not match.
+// 05-3474 B.6). kInvalidArgs: not one of the four lengths
+// (IsInstallCodeLength) or its CRC does not match.
 [[nodiscard]] Error DeriveLinkKey(crypto::AesEngine& aAes, ByteView aInstallCode,
                                   uint8_t aLinkKey[crypto::kAesKeySize]);
 
