@@ -51,7 +51,7 @@ std::vector<uint8_t> EncodeNodeCommand(const NodeCommand& aCommand, uint16_t aSe
         command.action.set_stream_mode.mode = static_cast<bsn_StreamMode>(aCommand.value);
         break;
       case Kind::kRepresentation:
-        Require(aCommand.value <= 2, "representation must be quaternion, dcm or euler");
+        Require(aCommand.value <= 3, "representation must be quaternion, dcm, euler or quaternion_delta");
         command.which_action = bsn_Command_set_representation_tag;
         command.action.set_representation.representation = static_cast<bsn_Representation>(aCommand.value);
         break;

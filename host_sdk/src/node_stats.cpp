@@ -30,7 +30,38 @@ void NodeStatsCollector::OnFrame(int64_t aRxTimeUs, int aRssiDbm, int aLqi, int6
   mLastTransitUs = transit;
 }
 
+// A counter at or behind the highest one seen is a duplicate or a late
+// sample only if its time is not later: within one run, sample time grows
+// with the index. Later means the node started counting again.
+bool NodeStatsCollector::IsRestart(uint32_t aCounter, int64_t aSampleTimeUs) const {
+  if (mTracker.Counts().samplesReceived == 0 || aSampleTimeUs <= mLastTimeUs) {
+    return false;
+  }
+  const uint64_t modulus = uint64_t{1} << mCounterBits;
+  const uint64_t diff = (static_cast<uint64_t>(aCounter) - mLastIndex) & (modulus - 1);
+  return diff == 0 || diff >= modulus / 2;
+}
+
+void NodeStatsCollector::StartNewSequence() {
+  const LossCounts counts = mTracker.Counts();
+  mPastCounts.samplesReceived += counts.samplesReceived;
+  mPastCounts.samplesLost += counts.samplesLost;
+  mPastCounts.duplicates += counts.duplicates;
+  mPastCounts.outOfOrder += counts.outOfOrder;
+  mPastCounts.late += counts.late;
+  for (const auto& [length, count] : mTracker.BurstHistogram()) {
+    mPastBursts[length] += count;
+  }
+  mTracker = LossTracker(mCounterBits, mWindow);
+  mHavePeriodBase = false;
+  mLastIndex = 0;
+  ++mStats.sequenceRestarts;
+}
+
 LossTracker::Outcome NodeStatsCollector::OnSample(uint32_t aCounter, int64_t aSampleTimeUs, int64_t aRxTimeUs) {
+  if (IsRestart(aCounter, aSampleTimeUs)) {
+    StartNewSequence();
+  }
   const LossTracker::Outcome outcome = mTracker.Add(aCounter);
   if (outcome.verdict == LossTracker::Verdict::kDuplicate || outcome.verdict == LossTracker::Verdict::kLate) {
     return outcome;
@@ -75,7 +106,15 @@ double NodeStatsCollector::WindowLossPct(int64_t aWindowUs) const {
 NodeStats NodeStatsCollector::Snapshot() const {
   NodeStats stats = mStats;
   stats.loss = mTracker.Counts();
+  stats.loss.samplesReceived += mPastCounts.samplesReceived;
+  stats.loss.samplesLost += mPastCounts.samplesLost;
+  stats.loss.duplicates += mPastCounts.duplicates;
+  stats.loss.outOfOrder += mPastCounts.outOfOrder;
+  stats.loss.late += mPastCounts.late;
   stats.burstHistogram = mTracker.BurstHistogram();
+  for (const auto& [length, count] : mPastBursts) {
+    stats.burstHistogram[length] += count;
+  }
   stats.samplePeriodUs = SamplePeriodUs();
   stats.lossPct1s = WindowLossPct(1000000);
   stats.lossPct10s = WindowLossPct(10000000);

@@ -71,7 +71,7 @@ std::string NodeSummaryToJson(const NodeSummary& aNode) {
       << ",\"ieee_addr\":" << Quote(FormatIeeeAddress(aNode.ieeeAddress))
       << ",\"samples_received\":" << s.loss.samplesReceived << ",\"samples_lost\":" << s.loss.samplesLost
       << ",\"duplicates\":" << s.loss.duplicates << ",\"out_of_order\":" << s.loss.outOfOrder
-      << ",\"late\":" << s.loss.late << ",\"loss_pct\":" << Number(s.loss.LossPercent())
+      << ",\"late\":" << s.loss.late << ",\"sequence_restarts\":" << s.sequenceRestarts << ",\"loss_pct\":" << Number(s.loss.LossPercent())
       << ",\"loss_pct_1s\":" << Number(s.lossPct1s) << ",\"loss_pct_10s\":" << Number(s.lossPct10s)
       << ",\"frames_received\":" << s.framesReceived << ",\"burst_histogram\":{";
   bool first = true;

@@ -14,7 +14,7 @@ struct NodeCommand {
     kStop,              // StopStreaming
     kRate,              // SetRate: value = Hz, 10..200
     kMode,              // SetStreamMode: value = 0 orientation, 1 raw, 2 both
-    kRepresentation,    // SetRepresentation: value = 0 quaternion, 1 DCM, 2 Euler
+    kRepresentation,    // SetRepresentation: value = 0 quaternion, 1 DCM, 2 Euler, 3 delta-coded quaternion
     kCalibrate,         // StartCalibration
     kResetCalibration,  // ResetCalibration
     kIdentify,          // Identify: value = seconds, 1..255

@@ -37,12 +37,16 @@ struct NodeStats {
   uint32_t macRetries = 0;      // the node's own count, from its last NodeStatus
   uint32_t macTxFailures = 0;
   bool haveNodeStatus = false;
+  // Times the node's sample counter started over (a reboot: the counter
+  // went back while the sample time went forward). The loss counts and the
+  // burst histogram add up every run; sample indices restart with it.
+  uint32_t sequenceRestarts = 0;
 };
 
 class NodeStatsCollector {
  public:
   explicit NodeStatsCollector(unsigned aCounterBits = 32, size_t aWindow = 16384)
-      : mTracker(aCounterBits, aWindow) {}
+      : mTracker(aCounterBits, aWindow), mCounterBits(aCounterBits), mWindow(aWindow) {}
 
   // One frame from the node as the coordinator received it. aFirstSampleTimeUs
   // is the network time of the frame's first sample (for jitter).
@@ -59,8 +63,14 @@ class NodeStatsCollector {
 
  private:
   double WindowLossPct(int64_t aWindowUs) const;
+  bool IsRestart(uint32_t aCounter, int64_t aSampleTimeUs) const;
+  void StartNewSequence();
 
   LossTracker mTracker;
+  unsigned mCounterBits;
+  size_t mWindow;
+  LossCounts mPastCounts;  // the runs before the last restart
+  std::map<uint64_t, uint64_t> mPastBursts;
   NodeStats mStats;
   bool mHaveTransit = false;
   double mLastTransitUs = 0.0;
