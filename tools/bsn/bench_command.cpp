@@ -11,6 +11,7 @@
 #include "bsn/commands.hpp"
 #include "multichannel_bench.hpp"
 #include "node_benches.hpp"
+#include "soak_bench.hpp"
 #include "sync_bench.hpp"
 
 namespace bsn::tools {
@@ -58,6 +59,11 @@ std::vector<BenchEntry> AllBenchmarks() {
   entries.push_back({"multichannel", "3 coordinators x 24 nodes at 100 Hz (+/-50 ppm, 20 ms jitter) merged by the host SDK; alignment vs truth",
                      [](const BenchArgs& aArgs, std::ostream& aOut) {
                        return bench::PrintMultichannelBench(bench::MultichannelOptions{}, aArgs.json, aOut);
+                     }});
+  // bench/soak (issue 10): 24 nodes for 1 simulated hour, host memory at start and end.
+  entries.push_back({"soak", "24 nodes for 1 simulated hour into the host SDK; memory growth within its bound",
+                     [](const BenchArgs& aArgs, std::ostream& aOut) {
+                       return bench::PrintSoak(bench::SoakOptions{}, aArgs.json, aOut);
                      }});
   // Other areas: add their entries here.
   return entries;

@@ -1,0 +1,193 @@
+// The fault-suite harness: see fault_network.hpp.
+#include "fault_network.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <iterator>
+#include <variant>
+
+namespace bsn::faults {
+namespace {
+
+constexpr uint64_t kCoordinatorIeee = 0x00124b0000c00001ULL;
+constexpr uint64_t kNodeIeeeBase = 0x00124b0000a00000ULL;
+constexpr TimeUs kTickUs = 10000;         // host link delivered every 10 ms
+constexpr TimeUs kJoinStaggerUs = 29000;  // as the body network switches nodes on
+constexpr TimeUs kFormUs = 500000;
+
+// Node positions around the waist, metres from the coordinator.
+phy::Position NodePosition(size_t aIndex) {
+  const double x = 0.15 + 0.05 * static_cast<double>(aIndex % 4);
+  const double y = (aIndex % 2 == 0 ? 0.1 : -0.1) * static_cast<double>(1 + aIndex / 4);
+  return phy::Position{x, y, -0.3};
+}
+
+}  // namespace
+
+size_t FaultNetwork::ByteSink::Write(ByteView aBytes) {
+  pending.insert(pending.end(), aBytes.data, aBytes.data + aBytes.size);
+  return aBytes.size;
+}
+
+Error FaultNetwork::Flash::Read(uint16_t aKey, MutableByteView aOut, size_t& aLength) {
+  const auto it = records.find(aKey);
+  if (it == records.end()) return Error::kNotFound;
+  if (it->second.size() > aOut.size) return Error::kNoBufs;
+  std::copy(it->second.begin(), it->second.end(), aOut.data);
+  aLength = it->second.size();
+  return Error::kNone;
+}
+
+Error FaultNetwork::Flash::Write(uint16_t aKey, ByteView aData) {
+  records[aKey].assign(aData.data, aData.data + aData.size);
+  return Error::kNone;
+}
+
+FaultNetwork::FaultNetwork(const FaultNetworkConfig& aConfig)
+    : mConfig(aConfig),
+      mScheduler(aConfig.seed),
+      mMedium(mScheduler, aConfig.seed),
+      mTick(mScheduler, &Timer::Member<FaultNetwork, &FaultNetwork::HandleTick>, this) {
+  mNodes.resize(aConfig.nodes);
+  mNodeBoots.assign(aConfig.nodes, 0);
+  mLastShort.assign(aConfig.nodes, 0xffff);
+  mNodeFlash.resize(aConfig.nodes);  // never resized again: the devices hold pointers
+  mSamples.resize(aConfig.nodes);
+  mReceived.assign(aConfig.nodes, 0);
+  mLost.assign(aConfig.nodes, 0);
+  for (size_t i = 0; i < aConfig.nodes; ++i) mPositions.push_back(NodePosition(i));
+  Rng keyRng = mScheduler.CreateRng(7);  // the key the coordinator was given at manufacture
+  for (uint8_t& b : mNetworkKey) b = static_cast<uint8_t>(keyRng.NextUint32());
+  mDecoder = std::make_unique<host::HostLinkDecoder>([this](const host::Event& aEvent) { HandleEvent(aEvent); });
+}
+
+FaultNetwork::~FaultNetwork() {
+  mTick.Stop();
+  mNodes.clear();
+  mCoordinator.reset();
+  mCoordinatorRadio.reset();
+}
+
+uint64_t FaultNetwork::NodeIeee(size_t aIndex) const { return kNodeIeeeBase + aIndex + 1; }
+
+bool FaultNetwork::Start(TimeUs aTimeoutUs) {
+  CoordinatorOn();
+  mTick.StartIn(kTickUs);
+  mScheduler.RunFor(kFormUs);
+  for (size_t i = 0; i < mNodes.size(); ++i) {
+    NodeOn(i);
+    mScheduler.RunFor(kJoinStaggerUs);
+  }
+  return RunUntil([this] { return AllJoined(); }, aTimeoutUs) >= 0;
+}
+
+void FaultNetwork::NodeOff(size_t aIndex) { mNodes[aIndex].reset(); }
+
+void FaultNetwork::NodeOn(size_t aIndex) {
+  sim::NodeDeviceConfig config;
+  config.ieeeAddress = NodeIeee(aIndex);
+  // A fresh random stream per boot: a rebooted node does not replay its
+  // first life's backoffs.
+  config.streamId = static_cast<uint32_t>(100 + 10 * aIndex + 1000 * mNodeBoots[aIndex]++);
+  config.channelMask = 1u << mConfig.channel;
+  config.app.rateHz = mConfig.rateHz;
+  if (!mConfig.secure) config.security = sim::NodeSecurityMode::kNone;
+  config.frameCounterStore = &mNodeFlash[aIndex];
+  mNodes[aIndex] = std::make_unique<sim::NodeDevice>(mScheduler, mMedium, mPositions[aIndex], mTruth, config);
+  IgnoreError(mNodes[aIndex]->Join());
+}
+
+void FaultNetwork::CoordinatorOff() {
+  mCoordinator.reset();
+  mCoordinatorRadio.reset();
+}
+
+void FaultNetwork::CoordinatorOn() {
+  mCoordinatorRadio = std::make_unique<phy::SimRadio>(mMedium, phy::Position{0.0, 0.0, 0.0});
+  const uint32_t boot = mCoordinatorBoots++;
+  coordinator::CoordinatorDeviceSecurity security;
+  security.hasNetworkKey = true;
+  std::copy(std::begin(mNetworkKey), std::end(mNetworkKey), security.networkKey);
+  security.frameCounterStore = &mFlash;
+  security.enabled = mConfig.secure;
+  mCoordinator = std::make_unique<coordinator::CoordinatorDevice>(
+      mScheduler, *mCoordinatorRadio, mScheduler.CreateRng(1 + 10 * boot), mScheduler.CreateRng(2 + 10 * boot),
+      kCoordinatorIeee, mSink, security);
+  for (size_t i = 0; mConfig.secure && i < mNodes.size(); ++i) {
+    uint8_t code[coordinator::kInstallCodeLength];
+    sim::MakeSimulatedInstallCode(NodeIeee(i), code);
+    IgnoreError(mCoordinator->App().CommissionNode(NodeIeee(i), ByteView(code, sizeof(code))));
+  }
+  coordinator::CoordinatorConfig config;
+  config.nlme.channelMask = 1u << mConfig.channel;
+  IgnoreError(mCoordinator->App().Start(config));
+}
+
+bool FaultNetwork::AllJoined() const {
+  for (const auto& node : mNodes) {
+    if (node == nullptr || !node->IsJoined()) return false;
+  }
+  return true;
+}
+
+uint32_t FaultNetwork::CoordinatorFramesFrom(size_t aIndex) {
+  uint32_t frames = 0;
+  if (mCoordinator == nullptr) return 0;
+  for (const coordinator::NodeRecord& record : mCoordinator->App().Nodes()) {
+    if (record.inUse && record.ieeeAddress == NodeIeee(aIndex)) frames += record.framesReceived;
+  }
+  return frames;
+}
+
+std::string FaultNetwork::JoinReport() const {
+  std::string out;
+  char text[96];
+  for (size_t i = 0; i < mNodes.size(); ++i) {
+    const sim::NodeDevice* node = mNodes[i].get();
+    if (node == nullptr) {
+      std::snprintf(text, sizeof(text), "node %zu: off", i + 1);
+    } else if (node->IsJoined()) {
+      std::snprintf(text, sizeof(text), "node %zu: joined 0x%04x", i + 1, node->ShortAddress());
+    } else {
+      std::snprintf(text, sizeof(text), "node %zu: not joined (%u failed attempts)", i + 1, node->JoinFailures());
+    }
+    out += (out.empty() ? "" : ", ") + std::string(text);
+  }
+  return out;
+}
+
+void FaultNetwork::HandleTick() {
+  for (size_t i = 0; i < mNodes.size(); ++i) {
+    if (mNodes[i] != nullptr && mNodes[i]->IsJoined()) mLastShort[i] = mNodes[i]->ShortAddress();
+  }
+  if (!mSink.pending.empty()) {
+    mDecoder->Feed(mScheduler.Now(), ByteView(mSink.pending.data(), mSink.pending.size()));
+    mSink.pending.clear();
+  }
+  mTick.StartIn(kTickUs);
+}
+
+int FaultNetwork::NodeIndexOf(uint16_t aShortAddress, uint64_t aIeee) const {
+  for (size_t i = 0; i < mNodes.size(); ++i) {
+    if (aIeee != 0 ? aIeee == NodeIeee(i) : mLastShort[i] == aShortAddress) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+void FaultNetwork::HandleEvent(const host::Event& aEvent) {
+  const auto* sample = std::get_if<host::OrientationSample>(&aEvent);
+  if (sample == nullptr) return;
+  const int index = NodeIndexOf(sample->header.shortAddress, sample->header.ieeeAddress);
+  if (index < 0) {
+    ++mUnattributed;
+    return;
+  }
+  const bool lost = (sample->header.flags & host::kSampleLost) != 0;
+  ++(lost ? mLost : mReceived)[static_cast<size_t>(index)];
+  if (mConfig.keepSamples) {
+    mSamples[static_cast<size_t>(index)].push_back(
+        {sample->header.sampleIndex, sample->header.networkTimeUs, sample->header.hostTimeUs, lost});
+  }
+}
+
+}  // namespace bsn::faults
