@@ -205,6 +205,21 @@ void Coordinator::HandleAssociationResponseSent(uint64_t aDevice, bool aDelivere
   if (mSecurity != nullptr && aDelivered) mSecurity->SendPendingKey(aDevice, mNwk);
 }
 
+void Coordinator::HandleFrameRejected(const mac::MacAddress& aSource, mac::Status aStatus) {
+  // UNAVAILABLE_KEY from a short address we do not know: a node of ours
+  // from before a restart (a known node's forgeries fail the MIC instead).
+  if (aStatus != mac::Status::kUnavailableKey || !aSource.IsShort() || !mFormed) return;
+  const uint16_t address = aSource.shortAddress;
+  if (address >= 0xfff8 || mNodes.FindByShort(address) != nullptr) return;  // 0xfff8-0xffff: broadcast (05-3474 3.6.5)
+  if (mScheduler.Now() - mLastRejoinHint < kRejoinHintInterval) return;
+  mLastRejoinHint = mScheduler.Now();
+  nwk::NwkCommand leave;
+  leave.id = nwk::NwkCommandId::kLeave;
+  leave.leave.request = true;
+  leave.leave.rejoin = true;
+  if (mNwk.SendNwkCommand(address, leave, 1, 0, 0, address) == Error::kNone) ++mCounters.rejoinHints;
+}
+
 bool Coordinator::IsRxOffWhenIdle(uint16_t aShortAddress) {
   const NodeRecord* record = mNodes.FindByShort(aShortAddress);
   return record != nullptr && !record->rxOnWhenIdle;

@@ -473,6 +473,13 @@ TEST(SecurityAttackTest, RemovedNodeIsRevokedAndItsFramesRefused) {
   EXPECT_FALSE(net.mCoordinator.Security()->IsCommissioned(net.mIeee[2]));
   EXPECT_EQ(net.mCoordinator.App().Nodes().Count(), 2u);
   EXPECT_GE(refused, 1u);  // It tried to come back and was refused.
+  // Frames under the network key from an address the coordinator does not
+  // know get a leave-with-rejoin request (what brings nodes back after a
+  // coordinator restart), at most one per kRejoinHintInterval.
+  const uint32_t hints = net.mCoordinator.App().Counters().rejoinHints;
+  std::printf("revocation: rejoin hints %u\n", hints);
+  EXPECT_GE(hints, 1u);
+  EXPECT_LE(hints, static_cast<uint32_t>(3 * kSecond / coordinator::kRejoinHintInterval) + 1u);
   // The others carry on.
   for (size_t i = 0; i < 2; ++i) EXPECT_GE(net.DeliveryPercent(view, i), 99.0);
 }

@@ -90,7 +90,10 @@ Status NetworkSecurityHook::SecureFrame(Frame& aFrame, const McpsSecurity& aSecu
 
 Status NetworkSecurityHook::UnsecureFrame(MutableByteView aPsdu, Frame& aFrame) {
   const Status status = ToMacStatus(mSecurity.UnsecureIncomingFrame(aPsdu, aFrame));
-  if (status != Status::kSuccess) return status;
+  if (status != Status::kSuccess) {
+    if (mRejectionObserver != nullptr) mRejectionObserver->HandleFrameRejected(aFrame.src, status);
+    return status;
+  }
   mLastAccepted = AcceptedFrameSecurity{};
   mLastAccepted.secured = aFrame.securityEnabled;
   mLastAccepted.source = aFrame.src;

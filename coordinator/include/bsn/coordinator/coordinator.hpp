@@ -35,12 +35,20 @@ struct CoordinatorCounters {
   uint32_t joinsRefused = 0;        // Associations and rejoins refused (not commissioned nor allow-listed, or no security table room).
   uint32_t commandsSent = 0;        // Commands handed to the APS for a node.
   uint32_t commandsFailed = 0;      // Commands the APS refused (queue full) or that got no APS ack.
+  uint32_t rejoinHints = 0;         // Leave-with-rejoin requests sent to unknown senders (after a restart).
 };
+
+// A device that sends under the network key but is not in the node table
+// (this coordinator restarted and lost it) is told to leave and rejoin
+// (05-3474 3.6.1.10: leave request, rejoin bit); at most one such request
+// per this interval, so forged frames cannot make the coordinator flood.
+constexpr TimeUs kRejoinHintInterval = Milliseconds(100);
 
 class Coordinator final : public nwk::NlmeObserver,
                           public nwk::ApsObserver,
                           public nwk::NwkCommandObserver,
-                          public AdapterPolicy {
+                          public AdapterPolicy,
+                          public mac::FrameRejectionObserver {
  public:
   Coordinator(Scheduler& aScheduler, nwk::Nlme& aNlme, nwk::ApsDataService& aAps, nwk::NwkDataService& aNwk,
               MacNwkAdapter& aMac, HostLinkSink& aSink);
@@ -102,6 +110,8 @@ class Coordinator final : public nwk::NlmeObserver,
   bool AllowAssociation(uint64_t aDevice, uint8_t aCapability) override;
   bool IsRxOffWhenIdle(uint16_t aShortAddress) override;
   void HandleAssociationResponseSent(uint64_t aDevice, bool aDelivered) override;
+  // mac::FrameRejectionObserver.
+  void HandleFrameRejected(const mac::MacAddress& aSource, mac::Status aStatus) override;
 
  private:
   // Capability octets of devices that asked to join, until the NLME
@@ -151,6 +161,7 @@ class Coordinator final : public nwk::NlmeObserver,
   bsn_LeaveReason mLeaveReason = bsn_LeaveReason_LEAVE_REASON_REQUESTED;  // For the next HandleChildLeft.
   CoordinatorCounters mCounters;
   Timer mStatusTimer;
+  TimeUs mLastRejoinHint = -kRejoinHintInterval;
 
   // Host link.
   app::HostLinkFramer mFramer;

@@ -57,6 +57,7 @@ class CoordinatorDevice {
       mSecurityStatus = mSecurity.Init(key, aExtendedAddress);
       for (uint8_t& octet : key) octet = 0;
       mMac.SetFrameSecurity(&mSecurity.Hook());
+      mSecurity.Hook().SetRejectionObserver(&mApp);
       mApp.SetSecurity(&mSecurity);
     }
   }

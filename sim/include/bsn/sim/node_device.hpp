@@ -195,9 +195,11 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
   void HandleNetworkKeyInstalled() override {
     if (mJoined) mApp.Start();
   }
-  void HandleLeft(bool) override {
+  void HandleLeft(bool aRejoin) override {
     mJoined = false;
     mApp.Stop();
+    // Told to leave and rejoin (e.g. by a coordinator that restarted): join again.
+    if (aRejoin && mWantJoined) mRetryTimer.StartIn(kRetryMinUs + static_cast<TimeUs>(mRetryRng.Uniform(kRetrySpreadUs)));
   }
   void HandleChildJoined(uint16_t, uint64_t) override {}
   void HandleChildLeft(uint16_t) override {}

@@ -49,6 +49,15 @@ struct LinkKeyCounters {
   uint32_t peersTableFull = 0;     // AddLinkKeyPeer with no free entry.
 };
 
+// Told of every frame the incoming procedure refused (the MAC drops it).
+class FrameRejectionObserver {
+ protected:
+  ~FrameRejectionObserver() = default;  // never deleted through the interface: no heap in the core
+
+ public:
+  virtual void HandleFrameRejected(const MacAddress& aSource, Status aStatus) = 0;
+};
+
 class NetworkSecurityHook final : public MacFrameSecurity {
  public:
   explicit NetworkSecurityHook(MacSecurity& aSecurity) : mSecurity(aSecurity) {}
@@ -69,6 +78,7 @@ class NetworkSecurityHook final : public MacFrameSecurity {
   bool IsJoining() const { return mJoining; }
 
   const AcceptedFrameSecurity& LastAccepted() const { return mLastAccepted; }
+  void SetRejectionObserver(FrameRejectionObserver* aObserver) { mRejectionObserver = aObserver; }
   const LinkKeyCounters& Counters() const { return mCounters; }
   MacSecurity& Security() { return mSecurity; }
 
@@ -91,6 +101,7 @@ class NetworkSecurityHook final : public MacFrameSecurity {
   bool mJoining = false;
   ExtendedAddress mOwnExt = 0;
   AcceptedFrameSecurity mLastAccepted;
+  FrameRejectionObserver* mRejectionObserver = nullptr;
   LinkKeyCounters mCounters;
 };
 
