@@ -6,7 +6,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <string>
 
+#include "bsn/app/delta_batch.hpp"
 #include "bsn/mac/beacon/beacon_tracker.hpp"
 #include "bsn/mac/beacon/beacon_transmitter.hpp"
 #include "bsn/mac/beacon/bsn_stream_coordinator.hpp"
@@ -41,7 +43,10 @@ struct SampleClock {
 };
 
 uint8_t BatchOctets(const BatchSizeModel& aSize, uint32_t aCount) {
-  return static_cast<uint8_t>(aSize.headerOctets + aSize.firstOctets + (aCount - 1) * aSize.deltaOctets);
+  const size_t linear = aSize.headerOctets + aSize.firstOctets + (aCount - 1) * aSize.deltaOctets;
+  // The delta batch's length prefix grows to 2 octets from 22 samples on.
+  const size_t octets = std::strcmp(aSize.name, "compact") == 0 ? linear : std::max(linear, app::CalculateDeltaBatchMaxSize(aCount));
+  return static_cast<uint8_t>(octets > 255 ? 255 : octets);
 }
 
 // MSDU of a batch: first index (4 octets), count, node; the rest filler to
@@ -201,11 +206,12 @@ struct BsnDeviceNode : phy::RadioObserver, BeaconTrackerObserver, BsnBatchSource
   uint32_t next = 0;
 };
 
-BsnScheduleConfig BsnConfigFor(bool aSecured, double aFrameErrorRate) {
+BsnScheduleConfig BsnConfigFor(const CapacityRun& aRun) {
   BsnScheduleConfig config;
-  config.secured = aSecured;
-  const char* retx = std::getenv("BSN_CAPACITY_RETX");
-  config.retxSlots = retx != nullptr ? static_cast<uint8_t>(std::atoi(retx)) : RetxSlotsFor(aFrameErrorRate);
+  config.beaconOrder = aRun.beaconOrder;
+  config.secured = aRun.secured;
+  config.standardIfs = aRun.standardIfs;
+  config.retxSlots = RetxSlotsFor(aRun.frameErrorRate);
   return config;
 }
 
@@ -266,7 +272,7 @@ CapacityRunResult RunBsn(const CapacityRun& aRun) {
   phy::Medium& medium = base.medium;
   Tally& tally = base.tally;
 
-  const BsnScheduleConfig config = BsnConfigFor(aRun.secured, aRun.frameErrorRate);
+  const BsnScheduleConfig config = BsnConfigFor(aRun);
   BsnCoordinatorNode coordinator(scheduler, medium, config, tally);
   const BsnStreamRequest request = BsnRequestFor(aRun);
   std::vector<std::unique_ptr<BsnDeviceNode>> devices;
@@ -400,7 +406,7 @@ CapacityRunResult RunNonbeacon(const CapacityRun& aRun) {
 }
 
 uint32_t BsnAdmissionLimit(const CapacityRun& aRun) {
-  BsnSchedulePlan plan(BsnConfigFor(aRun.secured, aRun.frameErrorRate));
+  BsnSchedulePlan plan(BsnConfigFor(aRun));
   const BsnStreamRequest request = BsnRequestFor(aRun);
   uint32_t admitted = 0;
   while (admitted < kBsnMaxStreams &&
@@ -411,6 +417,16 @@ uint32_t BsnAdmissionLimit(const CapacityRun& aRun) {
 }
 
 }  // namespace
+
+BatchSizeModel DeltaBatchWorstCase() {
+  BatchSizeModel model;
+  const size_t one = app::CalculateDeltaBatchMaxSize(1);
+  model.deltaOctets = static_cast<uint8_t>(app::CalculateDeltaBatchMaxSize(2) - one);
+  model.firstOctets = model.deltaOctets;
+  model.headerOctets = static_cast<uint8_t>(one - model.firstOctets);
+  model.name = "delta-batch worst case";
+  return model;
+}
 
 const char* StreamMacModeName(StreamMacMode aMode) {
   switch (aMode) {
@@ -429,20 +445,18 @@ bool MeetsTarget(const CapacityRunResult& aResult) {
          aResult.p99LatencyMs <= static_cast<double>(kLatencyBoundUs) / 1000.0;
 }
 
-CapacityPoint FindCapacity(StreamMacMode aMode, uint32_t aRateHz, double aFrameErrorRate, bool aSecured,
-                           const CapacityRun& aBase, uint32_t aUpper) {
-  CapacityRun run = aBase;
-  run.mode = aMode;
-  run.rateHz = aRateHz;
-  run.frameErrorRate = aFrameErrorRate;
-  run.secured = aSecured;
-  CapacityPoint point{aMode, aRateHz, aFrameErrorRate, aSecured, 0, CapacityRunResult{}, 0};
+namespace {
+
+CapacityPoint Bisect(const CapacityRun& aRun, uint32_t aUpper) {
+  CapacityRun run = aRun;
+  CapacityPoint point{run.mode,        run.rateHz, run.frameErrorRate, run.secured, 0, CapacityRunResult{}, 0,
+                      run.beaconOrder, run.standardIfs};
   uint32_t upper = aUpper;
-  if (aMode == StreamMacMode::kBsn) upper = std::min(upper, BsnAdmissionLimit(run));
-  // Invariant: lo passes (0 trivially), hi fails.
+  if (run.mode == StreamMacMode::kBsn) upper = std::min(upper, BsnAdmissionLimit(run));
+  // Invariant: lo passes (0 trivially), hi fails. The top goes first: the
+  // schedule usually carries all it admits.
   uint32_t lo = 0;
   uint32_t hi = upper + 1;
-  // Try the top first: the schedule usually carries all it admits.
   uint32_t probe = upper;
   while (hi - lo > 1) {
     run.nodes = probe;
@@ -460,27 +474,54 @@ CapacityPoint FindCapacity(StreamMacMode aMode, uint32_t aRateHz, double aFrameE
   return point;
 }
 
+}  // namespace
+
+CapacityPoint FindCapacity(StreamMacMode aMode, uint32_t aRateHz, double aFrameErrorRate, bool aSecured,
+                           const CapacityRun& aBase, uint32_t aUpper) {
+  CapacityRun run = aBase;
+  run.mode = aMode;
+  run.rateHz = aRateHz;
+  run.frameErrorRate = aFrameErrorRate;
+  run.secured = aSecured;
+  if (aMode != StreamMacMode::kBsn) return Bisect(run, aUpper);
+  // BO 2 carries more nodes; BO 1 halves the batching delay, which a lossy
+  // channel's retransmissions (one interval later) need for p99 <= 100 ms.
+  run.beaconOrder = 2;
+  CapacityPoint best = Bisect(run, aUpper);
+  run.beaconOrder = 1;
+  const CapacityPoint shorter = Bisect(run, aUpper);
+  if (shorter.maxNodes > best.maxNodes) {
+    const uint32_t runs = best.runs;
+    best = shorter;
+    best.runs += runs;
+  } else {
+    best.runs += shorter.runs;
+  }
+  return best;
+}
+
 namespace {
 
 void PrintAssumptions(const CapacityBenchOptions& aOptions, std::ostream& aOut) {
-  const BatchSizeModel size;
+  const BatchSizeModel& size = aOptions.size;
   const BsnScheduleConfig config;
   char line[2048];
   std::snprintf(line, sizeof(line),
                 "# assumptions: one channel (2.4 GHz O-QPSK), all links 60 dB path loss (SINR errors negligible), random\n"
                 "#   frame loss at the stated frame error rate on every frame (beacons and ACKs included), seed %llu;\n"
-                "#   orientation batch of n samples = %u + %u + (n-1)*%u octets (size model: header, first quaternion,\n"
-                "#   delta-coded further samples); secured = +%u octets per frame (aux header key id mode 1 + MIC-32);\n"
-                "#   %.0f s warm-up, samples acquired in the next %.0f s counted, 1 s drain; target >= 99.9 %% delivered\n"
-                "#   once and p99 latency (acquisition to coordinator MAC) <= 100 ms, bisection on the node count.\n"
+                "#   orientation batch of n samples = %u + %u + (n-1)*%u octets (%s); secured = +%u octets\n"
+                "#   per frame (aux header with key id mode 1 + MIC-32); %.0f s warm-up, samples acquired in the next\n"
+                "#   %.0f s counted, 1 s drain; target >= 99.9 %% delivered once and p99 latency (acquisition to the\n"
+                "#   coordinator MAC, undelivered = infinite) <= 100 ms; bisection on the node count.\n"
                 "#   nonbeacon: bsn::mac::Mac unslotted CSMA-CA, ACK + 3 retries, default PIB, <= 50 ms of samples per frame.\n"
-                "#   bsn: BO %u (BI %.2f ms), SO %u, CAP to slot %u, %u retransmission slots, guard %lld us, one data slot\n"
-                "#   per node per BI, group ACK in the next beacon, ring of %u batches; count limited by admission.\n"
+                "#   bsn: BO 1 (30.72 ms) or 2 (61.44 ms), the better (column bo); SO 0, CAP to slot %u, retransmission\n"
+                "#   slots 2 (1 %% frame error) or 4 (5 %%), guard %lld us + slot gap (LIFS 640 us, the standard IFS, or\n"
+                "#   aTurnaroundTime 192 us: a receiver that empties its buffer in time) per slot, one data slot per node per BI,\n"
+                "#   group ACK in the next beacon, ring of %u batches; node count capped by admission control.\n"
                 "#   gts (standard GTS, <= 7 nodes) is not in this bench (see docs/streaming.md).\n",
                 static_cast<unsigned long long>(aOptions.seed), size.headerOctets, size.firstOctets, size.deltaOctets,
-                kBsnSecurityOverhead, 2.0, aOptions.seconds, config.beaconOrder,
-                static_cast<double>(kBaseSuperframeUs << config.beaconOrder) / 1000.0, config.superframeOrder,
-                config.finalCapSlot, config.retxSlots, static_cast<long long>(config.guardUs), kBsnRingDepth);
+                size.name, kBsnSecurityOverhead, 2.0, aOptions.seconds, config.finalCapSlot,
+                static_cast<long long>(config.guardUs), kBsnRingDepth);
   aOut << line;
 }
 
@@ -491,13 +532,19 @@ int PrintCapacityBench(const CapacityBenchOptions& aOptions, bool aJson, std::os
   CapacityRun base;
   base.seconds = aOptions.seconds;
   base.seed = aOptions.seed;
+  base.size = aOptions.size;
   std::vector<bool> securedModes{false};
   if (aOptions.secured) securedModes.push_back(true);
   for (const StreamMacMode mode : aOptions.modes) {
-    for (const bool secured : securedModes) {
-      for (const double fer : aOptions.frameErrorRates) {
-        for (const uint32_t rate : aOptions.rates) {
-          points.push_back(FindCapacity(mode, rate, fer, secured, base, mode == StreamMacMode::kBsn ? 64 : 48));
+    std::vector<bool> gaps{true};
+    if (mode == StreamMacMode::kBsn && aOptions.turnaroundGap) gaps.push_back(false);
+    for (const bool standardIfs : gaps) {
+      base.standardIfs = standardIfs;
+      for (const bool secured : securedModes) {
+        for (const double fer : aOptions.frameErrorRates) {
+          for (const uint32_t rate : aOptions.rates) {
+            points.push_back(FindCapacity(mode, rate, fer, secured, base, mode == StreamMacMode::kBsn ? 64 : 48));
+          }
         }
       }
     }
@@ -510,10 +557,11 @@ int PrintCapacityBench(const CapacityBenchOptions& aOptions, bool aJson, std::os
       std::snprintf(line, sizeof(line),
                     "%s\n  {\"mac_mode\": \"%s\", \"rate_hz\": %u, \"frame_error_rate\": %.3f, \"secured\": %s, "
                     "\"max_nodes\": %u, \"delivery_ratio\": %.5f, \"p99_latency_ms\": %.2f, \"channel_utilisation\": %.4f, "
-                    "\"virtual_seconds\": %.1f, \"runs\": %u}",
+                    "\"beacon_order\": %d, \"slot_gap\": \"%s\", \"virtual_seconds\": %.1f, \"runs\": %u}",
                     i == 0 ? "" : ",", StreamMacModeName(p.mode), p.rateHz, p.frameErrorRate, p.secured ? "true" : "false",
                     p.maxNodes, p.atMax.deliveryRatio, std::isfinite(p.atMax.p99LatencyMs) ? p.atMax.p99LatencyMs : -1.0,
-                    p.atMax.channelUtilisation, aOptions.seconds, p.runs);
+                    p.atMax.channelUtilisation, p.mode == StreamMacMode::kBsn ? p.beaconOrder : 15,
+                    p.mode != StreamMacMode::kBsn ? "-" : p.standardIfs ? "lifs" : "turnaround", aOptions.seconds, p.runs);
       aOut << line;
     }
     aOut << "\n]\n";
@@ -521,11 +569,12 @@ int PrintCapacityBench(const CapacityBenchOptions& aOptions, bool aJson, std::os
   }
   aOut << "Streaming capacity on one channel (issue 9)\n";
   PrintAssumptions(aOptions, aOut);
-  aOut << "\n| mac_mode | secured | rate Hz | frame error | max nodes | delivery | p99 latency ms | channel util | retransmissions | runs |\n"
-          "|---|---|---|---|---|---|---|---|---|---|\n";
+  aOut << "\n| mac_mode | bo | slot gap | secured | rate Hz | frame error | max nodes | delivery | p99 latency ms | channel util | retransmissions | runs |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const CapacityPoint& p : points) {
-    std::snprintf(line, sizeof(line), "| %s | %s | %u | %.0f %% | %u | %.3f %% | %.1f | %.1f %% | %llu | %u |\n",
-                  StreamMacModeName(p.mode), p.secured ? "yes" : "no", p.rateHz, p.frameErrorRate * 100.0, p.maxNodes,
+    std::snprintf(line, sizeof(line), "| %s | %s | %s | %s | %u | %.0f %% | %u | %.3f %% | %.1f | %.1f %% | %llu | %u |\n",
+                  StreamMacModeName(p.mode), p.mode == StreamMacMode::kBsn ? std::to_string(p.beaconOrder).c_str() : "-",
+                  p.mode != StreamMacMode::kBsn ? "-" : p.standardIfs ? "LIFS" : "turnaround", p.secured ? "yes" : "no", p.rateHz, p.frameErrorRate * 100.0, p.maxNodes,
                   p.atMax.deliveryRatio * 100.0, p.atMax.p99LatencyMs, p.atMax.channelUtilisation * 100.0,
                   static_cast<unsigned long long>(p.atMax.retransmissions), p.runs);
     aOut << line;

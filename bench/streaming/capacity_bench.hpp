@@ -20,7 +20,15 @@ struct BatchSizeModel {
   uint8_t headerOctets = 6;   // stream, sequence, first-sample time
   uint8_t firstOctets = 8;    // first quaternion, 4 x int16
   uint8_t deltaOctets = 4;    // each further sample, delta coded
+  const char* name = "compact";
 };
+
+// The app profile's OrientationDeltaBatch at its worst case
+// (bsn::app::CalculateDeltaBatchMaxSize, exact for n <= 21 samples): what
+// admission can rely on.
+BatchSizeModel DeltaBatchWorstCase();
+// The compact model of docs/streaming.md (6 + 8 + 4 (n - 1)).
+inline BatchSizeModel CompactModel() { return BatchSizeModel{}; }
 
 struct CapacityRun {
   StreamMacMode mode = StreamMacMode::kBsn;
@@ -31,7 +39,9 @@ struct CapacityRun {
   double warmupSeconds = 2.0;
   double seconds = 6.0;  // measured window (samples acquired in it)
   uint64_t seed = 1;
-  BatchSizeModel size;
+  uint8_t beaconOrder = 2;  // bsn
+  bool standardIfs = true;  // bsn: LIFS after each slot frame (false: aTurnaroundTime)
+  BatchSizeModel size = DeltaBatchWorstCase();
 };
 
 struct CapacityRunResult {
@@ -58,9 +68,12 @@ struct CapacityPoint {
   uint32_t maxNodes;
   CapacityRunResult atMax;  // the run at maxNodes (zeros when 0)
   uint32_t runs;
+  uint8_t beaconOrder;      // bsn: the better of BO 1 and BO 2
+  bool standardIfs;         // bsn
 };
 
 // Bisection on the node count in [1, aUpper]; runs at the same seed.
+// aBase gives the durations, seed, size model and (bsn) the slot gap.
 CapacityPoint FindCapacity(StreamMacMode aMode, uint32_t aRateHz, double aFrameErrorRate, bool aSecured,
                            const CapacityRun& aBase, uint32_t aUpper);
 
@@ -69,8 +82,10 @@ struct CapacityBenchOptions {
   std::vector<double> frameErrorRates{0.01, 0.05};
   std::vector<StreamMacMode> modes{StreamMacMode::kNonbeacon, StreamMacMode::kBsn};
   bool secured = true;    // also report secured (bsn and nonbeacon)
+  bool turnaroundGap = true;  // also report bsn with aTurnaroundTime between slots
   double seconds = 6.0;
   uint64_t seed = 1;
+  BatchSizeModel size = DeltaBatchWorstCase();
 };
 
 // Table with assumptions, or a JSON array of {mac_mode, rate_hz,

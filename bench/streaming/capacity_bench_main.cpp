@@ -1,5 +1,6 @@
 // Standalone runner: bench_streaming_capacity [--json] [--seconds S] [--seed N]
-//                    [--rate HZ --fer P --mode bsn|nonbeacon --nodes N]  (one run)
+//                    [--compact] (the docs' compact size model instead of the delta batch's worst case)
+//                    [--mode bsn|nonbeacon --rate HZ --fer P --nodes N [--bo 1|2] [--secured]]  (one run)
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -31,13 +32,20 @@ int main(int aArgc, char** aArgv) {
     } else if (arg == "--nodes" && hasValue) {
       one.nodes = static_cast<uint32_t>(std::atoi(aArgv[++i]));
       single = true;
+    } else if (arg == "--compact") {
+      options.size = bsn::bench::CompactModel();
+      one.size = options.size;
+    } else if (arg == "--turnaround-gap") {
+      one.standardIfs = false;
+    } else if (arg == "--bo" && hasValue) {
+      one.beaconOrder = static_cast<uint8_t>(std::atoi(aArgv[++i]));
     } else if (arg == "--secured") {
       one.secured = true;
     } else if (arg == "--mode" && hasValue) {
       const std::string mode = aArgv[++i];
       one.mode = mode == "nonbeacon" ? bsn::bench::StreamMacMode::kNonbeacon : bsn::bench::StreamMacMode::kBsn;
     } else {
-      std::cerr << "usage: bench_streaming_capacity [--json] [--seconds S] [--seed N] [--mode M --rate HZ --fer P --nodes N [--secured]]\n";
+      std::cerr << "usage: bench_streaming_capacity [--json] [--seconds S] [--seed N] [--compact] [--mode M --rate HZ --fer P --nodes N [--bo 1|2] [--turnaround-gap] [--secured]]\n";
       return 2;
     }
   }

@@ -11,38 +11,13 @@
 
 #include "beacon_harness.hpp"
 #include "bsn/phy/pcap_sniffer.hpp"
+#include "tshark_fields.hpp"
 
 namespace bsn::mac::test {
 namespace {
 
-std::string RunCapture(const std::string& aCommand) {
-  std::string out;
-  FILE* pipe = popen(aCommand.c_str(), "r");
-  if (pipe == nullptr) return out;
-  char buffer[4096];
-  size_t n;
-  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) out.append(buffer, n);
-  pclose(pipe);
-  return out;
-}
-
 // tshark prints flags as 1/0 (newer) or True/False (older).
 bool IsSet(const std::string& aCell) { return aCell == "1" || aCell == "True"; }
-
-std::vector<std::vector<std::string>> Rows(const std::string& aText) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream lines(aText);
-  std::string line;
-  while (std::getline(lines, line)) {
-    std::vector<std::string> cells;
-    std::istringstream fields(line);
-    std::string cell;
-    while (std::getline(fields, cell, '\t')) cells.push_back(cell);
-    if (!line.empty() && line.back() == '\t') cells.emplace_back();
-    rows.push_back(cells);
-  }
-  return rows;
-}
 
 TEST(TsharkBeacon, DissectorReadsSuperframeAndGtsFields) {
   if (std::system("tshark -v > /dev/null 2>&1") != 0) GTEST_SKIP() << "tshark not installed (tools/setup.sh)";

@@ -25,9 +25,10 @@ const char* BsnAdmissionStatusToString(BsnAdmissionStatus aStatus) {
   return "unknown";
 }
 
-TimeUs BsnFrameSlotUs(uint8_t aMsdu, bool aSecured, TimeUs aGuardUs) {
+TimeUs BsnFrameSlotUs(uint8_t aMsdu, bool aSecured, TimeUs aGuardUs, bool aStandardIfs) {
   const uint32_t mpdu = static_cast<uint32_t>(kBsnMacOverhead) + aMsdu + (aSecured ? kBsnSecurityOverhead : 0u);
-  const uint32_t ifsSymbols = mpdu > kMaxSifsFrameSize ? kMinLifsSymbols : kMinSifsSymbols;
+  const uint32_t ifsSymbols =
+      !aStandardIfs ? kTurnaroundSymbols : mpdu > kMaxSifsFrameSize ? kMinLifsSymbols : kMinSifsSymbols;
   return static_cast<TimeUs>(kBsnPhyOverhead + mpdu) * kOctetUs + static_cast<TimeUs>(ifsSymbols) * kSymbolUs + aGuardUs;
 }
 
@@ -83,7 +84,7 @@ BsnAdmission BsnSchedulePlan::Evaluate(const BsnStreamRequest& aRequest) const {
     return result;
   }
   const uint8_t units = static_cast<uint8_t>(ToUnits(BsnFrameSlotUs(static_cast<uint8_t>(msdu), mConfig.secured,
-                                                                     mConfig.guardUs)));
+                                                                     mConfig.guardUs, mConfig.standardIfs)));
   const uint8_t slotUnits = units > mSlotUnits ? units : mSlotUnits;
   result.slotUs = static_cast<TimeUs>(slotUnits) * kBsnTimeUnitUs;
 

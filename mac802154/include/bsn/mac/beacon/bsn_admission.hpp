@@ -34,6 +34,11 @@ struct BsnScheduleConfig {
   uint8_t retxSlots = 2;         // reserved per superframe for retransmissions
   bool secured = false;          // every frame carries kBsnSecurityOverhead more octets
   TimeUs guardUs = 32;           // between slots, for timer and clock error (sync is within 2 us)
+  // Gap after each slot frame: the standard IFS (LIFS above 18 octets,
+  // 7.5.1.3: what a receiver is given between two frames of one device), or
+  // only aTurnaroundTime (slots of different nodes, a receiver that empties
+  // its frame buffer within 192 us).
+  bool standardIfs = true;
 };
 
 // A stream's needs: rate and the size model of its batch MSDU,
@@ -70,8 +75,8 @@ struct BsnAdmission {
 };
 
 // Airtime of a schedule frame with aMsdu octets plus its IFS (LIFS above
-// aMaxSIFSFrameSize, 7.5.1.3).
-TimeUs BsnFrameSlotUs(uint8_t aMsdu, bool aSecured, TimeUs aGuardUs);
+// aMaxSIFSFrameSize, 7.5.1.3; aTurnaroundTime without aStandardIfs) and the guard.
+TimeUs BsnFrameSlotUs(uint8_t aMsdu, bool aSecured, TimeUs aGuardUs, bool aStandardIfs = true);
 
 class BsnSchedulePlan {
  public:

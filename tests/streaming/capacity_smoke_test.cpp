@@ -1,0 +1,62 @@
+// One point of `bsn bench capacity` (the full bisection runs in bench/):
+// the schedule carries what it admits with the delivery and latency
+// targets met, refuses more, and the run is reproducible.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "capacity_bench.hpp"
+
+namespace bsn::bench {
+namespace {
+
+CapacityRun Point(uint32_t aNodes) {
+  CapacityRun run;
+  run.mode = StreamMacMode::kBsn;
+  run.rateHz = 60;
+  run.frameErrorRate = 0.01;
+  run.nodes = aNodes;
+  run.warmupSeconds = 1.0;
+  run.seconds = 2.0;
+  return run;
+}
+
+TEST(CapacitySmoke, ScheduleMeetsTheTargetsAtOnePoint) {
+  const CapacityRunResult result = RunCapacity(Point(12));
+  EXPECT_TRUE(result.admitted) << result.admission;
+  EXPECT_EQ(result.samples, 12u * 120u);
+  EXPECT_GE(result.deliveryRatio, 0.999);
+  EXPECT_LE(result.p99LatencyMs, 100.0);
+  EXPECT_GT(result.p99LatencyMs, 30.0);  // batching over a 61.44 ms interval is not free
+  EXPECT_GT(result.channelUtilisation, 0.2);
+  EXPECT_LT(result.channelUtilisation, 1.0);
+  EXPECT_TRUE(MeetsTarget(result));
+  EXPECT_EQ(result.delivered, RunCapacity(Point(12)).delivered);  // same seed, same run
+}
+
+TEST(CapacitySmoke, AdmissionCapsTheNodeCount) {
+  const CapacityRunResult result = RunCapacity(Point(40));
+  EXPECT_FALSE(result.admitted);
+  EXPECT_EQ(result.admission, "superframe_full");
+  EXPECT_GT(result.shortfallMs, 0.0);
+  EXPECT_FALSE(MeetsTarget(result));
+}
+
+TEST(CapacitySmoke, NonbeaconPointRunsThroughTheMac) {
+  CapacityRun run = Point(2);
+  run.mode = StreamMacMode::kNonbeacon;
+  const CapacityRunResult result = RunCapacity(run);
+  EXPECT_EQ(result.samples, 2u * 120u);
+  EXPECT_GE(result.deliveryRatio, 0.999);
+  EXPECT_LE(result.p99LatencyMs, 100.0);
+}
+
+TEST(CapacitySmoke, DeltaBatchWorstCaseModelMatchesTheProfile) {
+  const BatchSizeModel model = DeltaBatchWorstCase();
+  // bsn::app::CalculateDeltaBatchMaxSize(n) = 20 + 1 + varint(6 n) + 6 n.
+  EXPECT_EQ(model.headerOctets + model.firstOctets, 28);
+  EXPECT_EQ(model.deltaOctets, 6);
+}
+
+}  // namespace
+}  // namespace bsn::bench
