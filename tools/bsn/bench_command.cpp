@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bsn/commands.hpp"
+#include "capacity_bench.hpp"
 #include "multichannel_bench.hpp"
 #include "node_benches.hpp"
 #include "soak_bench.hpp"
@@ -59,6 +60,11 @@ std::vector<BenchEntry> AllBenchmarks() {
   entries.push_back({"multichannel", "3 coordinators x 24 nodes at 100 Hz (+/-50 ppm, 20 ms jitter) merged by the host SDK; alignment vs truth",
                      [](const BenchArgs& aArgs, std::ostream& aOut) {
                        return bench::PrintMultichannelBench(bench::MultichannelOptions{}, aArgs.json, aOut);
+                     }});
+  // bench/streaming (issue 9): capacity of one channel per MAC mode, rate and frame error rate.
+  entries.push_back({"capacity", "largest node count with >= 99.9 % delivery and p99 <= 100 ms, nonbeacon vs BSN schedule",
+                     [](const BenchArgs& aArgs, std::ostream& aOut) {
+                       return bench::PrintCapacityBench(bench::CapacityBenchOptions{}, aArgs.json, aOut);
                      }});
   // bench/soak (issue 10): 24 nodes for 1 simulated hour, host memory at start and end.
   entries.push_back({"soak", "24 nodes for 1 simulated hour into the host SDK; memory growth within its bound",
