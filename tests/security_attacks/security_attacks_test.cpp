@@ -13,6 +13,7 @@
 #include "bsn/mac/security/frame_ccm.hpp"
 #include "bsn/nwk/aps_frame.hpp"
 #include "bsn/nwk/nwk_frame.hpp"
+#include "bsn/phy/pcap_sniffer.hpp"
 #include "secure_network.hpp"
 
 namespace bsn::security_test {
@@ -153,6 +154,99 @@ TEST(SecureNetworkTest, CommissionedNodesJoinStreamAndTheKeyIsNeverOnAirInClear)
   EXPECT_FALSE(SecureNetwork::Contains(net.mSink.bytes, key, 16));  // Nor on the host link.
 }
 
+std::string HexColons(const uint8_t* aBytes, size_t aLength) {
+  std::string out;
+  char octet[4];
+  for (size_t i = 0; i < aLength; ++i) {
+    std::snprintf(octet, sizeof(octet), i ? ":%02x" : "%02x", aBytes[i]);
+    out += octet;
+  }
+  return out;
+}
+
+std::string Hex(const uint8_t* aBytes, size_t aLength) {
+  std::string out;
+  char octet[3];
+  for (size_t i = 0; i < aLength; ++i) {
+    std::snprintf(octet, sizeof(octet), "%02x", aBytes[i]);
+    out += octet;
+  }
+  return out;
+}
+
+std::string RunTshark(const std::string& aPcap, const std::string& aOptions) {
+  const std::string command = "tshark -r " + aPcap + " " + aOptions + " -T json 2>/dev/null";
+  std::string out;
+  FILE* pipe = popen(command.c_str(), "r");
+  char buffer[4096];
+  size_t n = 0;
+  while (pipe != nullptr && (n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) out.append(buffer, n);
+  if (pipe != nullptr) pclose(pipe);
+  return out;
+}
+
+void WritePcap(const std::string& aPath, const std::vector<std::vector<uint8_t>>& aFrames) {
+  FILE* file = std::fopen(aPath.c_str(), "wb");
+  ASSERT_NE(file, nullptr);
+  uint8_t header[24];
+  phy::WritePcapGlobalHeader(header, phy::PcapLinkType::kIeee802154WithFcs);
+  std::fwrite(header, 1, sizeof(header), file);
+  uint32_t second = 1;
+  for (const auto& frame : aFrames) {
+    const uint32_t record[4] = {second++, 0, static_cast<uint32_t>(frame.size()), static_cast<uint32_t>(frame.size())};
+    std::fwrite(record, 1, sizeof(record), file);  // Little-endian host, as the global header's magic says.
+    std::fwrite(frame.data(), 1, frame.size(), file);
+  }
+  std::fclose(file);
+}
+
+// The key transport, decrypted with the node's link key (our procedure)
+// and re-framed in clear: Wireshark's ZigBee dissector reads
+// an APS Transport-Key command, standard network key, carrying exactly the
+// network key, from the coordinator to the node (ZigBee 05-3474 4.4.9.2).
+TEST(SecureNetworkTest, TsharkReadsOurTransportKeyCommand) {
+  if (std::system("command -v tshark > /dev/null 2>&1") != 0) GTEST_SKIP() << "tshark not installed";
+  SecureNetwork net(1);
+  net.Start(2 * kSecond);
+  crypto::SoftwareAesEngine aes;
+  uint8_t linkKey[16];
+  ASSERT_EQ(coordinator::DeriveLinkKey(aes, net.mNodes[0]->InstallCode(), linkKey), Error::kNone);
+  std::vector<std::vector<uint8_t>> onAir, inClear;
+  for (const auto& psdu : net.mRogue.heard) {
+    mac::Frame frame;
+    if (mac::ParseFrame(ByteView(psdu.data(), psdu.size()), frame) != Error::kNone) continue;
+    onAir.push_back(psdu);
+    if (!frame.IsData() || !frame.securityEnabled || frame.security.keyIdMode != mac::KeyIdMode::kSource8 ||
+        !frame.src.IsShort() || frame.src.shortAddress != 0x0000) {
+      continue;
+    }
+    std::vector<uint8_t> plain = psdu;
+    ASSERT_EQ(mac::ParseFrame(ByteView(plain.data(), plain.size()), frame), Error::kNone);
+    ASSERT_EQ(mac::UnsecureFrame(aes, linkKey, kCoordinatorIeee, MutableByteView(plain.data(), plain.size()), frame),
+              Error::kNone);
+    frame.securityEnabled = false;
+    frame.mic = ByteView();
+    inClear.push_back(Written(frame));
+  }
+  ASSERT_FALSE(inClear.empty()) << "no key transport on air";
+  const std::string keyHex = HexColons(net.NetworkKey(), 16);
+  // (On air the key's octets appear nowhere: CommissionedNodesJoinStream... searches every frame.)
+  const std::string clearPcap = ::testing::TempDir() + "/bsn_key_transport_clear.pcap";
+  WritePcap(clearPcap, inClear);
+  const std::string clear = RunTshark(clearPcap, "");
+  ASSERT_NE(clear.find("zbee_aps"), std::string::npos) << clear.substr(0, 3000);
+  auto field = [&](const std::string& aName, const std::string& aValue) {
+    return clear.find("\"" + aName + "\": \"" + aValue + "\"") != std::string::npos;
+  };
+  EXPECT_TRUE(field("zbee_aps.type", "0x01"));          // APS command frame
+  EXPECT_TRUE(field("zbee_aps.cmd.id", "0x05"));        // Transport-Key
+  EXPECT_TRUE(field("zbee_aps.cmd.key_type", "0x01"));  // standard network key
+  EXPECT_TRUE(field("zbee_aps.cmd.key", keyHex));
+  EXPECT_TRUE(field("zbee_aps.cmd.seqno", "1"));
+  EXPECT_TRUE(field("zbee_aps.cmd.dst", "00:12:4b:00:00:a1:00:01"));
+  EXPECT_TRUE(field("zbee_aps.cmd.src", "00:12:4b:00:00:c0:ff:ee"));
+}
+
 TEST(SecureNetworkTest, UncommissionedNodeIsRefusedAndWrongInstallCodeNeverDelivers) {
   SecureNetwork net(2);
   // Node 0 is commissioned with a wrong install code (valid CRC, other key),
@@ -182,9 +276,17 @@ TEST(SecureNetworkTest, RebootedNodeWithItsFrameCounterStoreIsAdmittedAgain) {
   ASSERT_TRUE(net.mNodes[0]->IsJoined());
   ASSERT_TRUE(net.mNodes[0]->Security().HasNetworkKey());
   EXPECT_EQ(net.CoordinatorSecurityCounters().counterError, replaysBefore);  // Resumed above its old counters.
-  net.Mark();
+  // Its new life streams: the host gets what it takes from here on.
+  const uint16_t address = net.mNodes[0]->ShortAddress();
+  const uint64_t gotBefore = net.DecodeHost().samples[address];
+  const uint64_t takenBefore = net.mNodes[0]->App().GetCounters().samplesTaken;
   net.mScheduler.RunFor(2 * kSecond);
-  ExpectAllDelivered(net, 99.0, "after reboot");
+  const uint64_t taken = net.mNodes[0]->App().GetCounters().samplesTaken - takenBefore;
+  net.Settle();
+  const uint64_t got = net.DecodeHost().samples[address] - gotBefore;
+  std::printf("after reboot: %llu of %llu samples\n", static_cast<unsigned long long>(got),
+              static_cast<unsigned long long>(taken));
+  EXPECT_GE(got, taken * 99 / 100);
 }
 
 TEST(SecureNetworkTest, RebootedNodeThatLostItsFrameCounterIsRefusedAsAReplay) {
