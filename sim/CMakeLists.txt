@@ -25,6 +25,18 @@ target_link_libraries(bsn_sim PUBLIC bsn_mac bsn_stack_sim bsn_node PRIVATE toml
 
 # bsn_sim_body: the whole body network (coordinator + MARG nodes on the
 # walking body model, decoded by host_sdk); host only.
-add_library(bsn_sim_body STATIC src/body_network.cpp)
+add_library(bsn_sim_body STATIC src/body_network.cpp src/body_network_format.cpp)
 target_include_directories(bsn_sim_body PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bsn_sim_body PUBLIC bsn_sim bsn_coordinator bsn_node_app bsn_host PRIVATE bsn_warnings)
+
+# bsn_sim_serve: a body network paced to the wall clock, its host link served
+# on TCP or a pseudo-terminal, and the sim: stream scheme; host only.
+add_library(bsn_sim_serve STATIC
+  src/serve/paced_run.cpp
+  src/serve/tcp_host_link_server.cpp
+  src/serve/pty_host_link.cpp
+  src/serve/sim_transport.cpp
+)
+target_include_directories(bsn_sim_serve PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+find_package(Threads REQUIRED)
+target_link_libraries(bsn_sim_serve PUBLIC bsn_sim_body bsn_host Threads::Threads PRIVATE Boost::boost util bsn_warnings)

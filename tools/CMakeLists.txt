@@ -29,6 +29,7 @@ add_executable(bsn
   bsn/calib_command.cpp
   bsn/bench_command.cpp
   bsn/sim_command.cpp
+  bsn/sim_serve.cpp
   bsn/rangetest_command.cpp
   bsn/view_command.cpp
 )
@@ -43,4 +44,5 @@ target_link_libraries(bsn PRIVATE bsn_soak_bench)  # bench soak (bench/soak/)
 target_link_libraries(bsn PRIVATE bsn_multichannel_bench)  # bench multichannel (bench/host_sdk/)
 target_link_libraries(bsn PRIVATE bsn_sim)  # sim, rangetest
 target_link_libraries(bsn PRIVATE bsn_sim_body)  # sim lower-body-7
+target_link_libraries(bsn PRIVATE bsn_sim_serve)  # sim --realtime --serve/--pty, sim: URIs
 target_link_libraries(bsn PRIVATE bsn_view)  # view (host_sdk/view/)

@@ -1,29 +1,35 @@
-// The body network run: see body_network.hpp.
+// The body network run: see body_network.hpp. The devices live in one Impl
+// so that a fault can power one of them off (destroy it) and on (build it
+// afresh) without the rest noticing anything but the radio silence.
 #include "bsn/sim/body_network.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <map>
-#include <sstream>
+#include <numeric>
 #include <stdexcept>
 
 #include "bsn/coordinator/coordinator_device.hpp"
 #include "bsn/host/decoder.hpp"
 #include "bsn/host/recording.hpp"
+#include "bsn/phy/pcap_sniffer.hpp"
 #include "bsn/phy/propagation.hpp"
+#include "bsn/sim/air_monitor.hpp"
+#include "body_network_metrics.hpp"
 #include "bsn/sim/node_device.hpp"
 
 namespace bsn::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRadToDeg = 180.0 / kPi;
-constexpr TimeUs kPositionUpdateUs = 10000;  // node positions refreshed every 10 ms for the channel
+constexpr TimeUs kPositionUpdateUs = 10000;  // node positions and host-link delivery every 10 ms
+constexpr TimeUs kCoordinatorFormUs = 500000;  // nodes are switched on after the network formed
 constexpr TimeUs kJoinStaggerUs = 29000;
 constexpr uint64_t kCoordinatorIeee = 0x00124b0000c00001ULL;
 constexpr uint64_t kNodeIeeeBase = 0x00124b0000a00000ULL;
+// Path loss that stands for "no link" during a blackout fault.
+constexpr double kBlackoutLossDb = 300.0;
+constexpr uint64_t kInterfererStreamBase = 7000;
 
 // A segment's true motion, standing still (the pose at walking time 0)
 // for the first standSeconds.
@@ -63,51 +69,35 @@ struct ByteSink final : coordinator::HostLinkSink {
   }
 };
 
-double Percentile(std::vector<double> aValues, double aFraction) {
-  if (aValues.empty()) return 0.0;
-  std::sort(aValues.begin(), aValues.end());
-  const size_t index = static_cast<size_t>(std::ceil(aFraction * static_cast<double>(aValues.size()))) - 1;
-  return aValues[std::min(index, aValues.size() - 1)];
-}
+phy::Position ToPhy(const Eigen::Vector3d& aP) { return phy::Position{aP.x(), aP.y(), aP.z()}; }
 
 Eigen::Quaterniond ToEigen(const host::Quaternion& aQ) {
   return Eigen::Quaterniond(aQ.w, aQ.x, aQ.y, aQ.z).normalized();
 }
 
-// Roll, pitch, yaw (Z-Y-X) of a rotation, radians.
-Eigen::Vector3d RollPitchYaw(const Eigen::Quaterniond& aQ) {
-  const Eigen::Matrix3d r = aQ.toRotationMatrix();
-  return Eigen::Vector3d(std::atan2(r(2, 1), r(2, 2)), std::asin(std::clamp(-r(2, 0), -1.0, 1.0)),
-                         std::atan2(r(1, 0), r(0, 0)));
+bsn_StreamMode ToStreamMode(BodyStreamMode aMode) {
+  switch (aMode) {
+    case BodyStreamMode::kRaw: return bsn_StreamMode_STREAM_MODE_RAW;
+    case BodyStreamMode::kBoth: return bsn_StreamMode_STREAM_MODE_BOTH;
+    case BodyStreamMode::kOrientation: break;
+  }
+  return bsn_StreamMode_STREAM_MODE_ORIENTATION;
 }
 
-struct TimedQuaternion {
-  int64_t timeUs;
-  Eigen::Quaterniond q;
-};
-
-// Knee RMS error: each thigh sample with the shank sample nearest in time
-// (within half a period); truth uses the same two instants.
-double KneeRms(const std::vector<TimedQuaternion>& aThigh, const std::vector<TimedQuaternion>& aShank,
-               const SegmentTruth& aThighTruth, const SegmentTruth& aShankTruth, int64_t aFromUs,
-               int64_t aHalfPeriodUs, size_t& aPairs) {
-  double sum = 0.0;
-  aPairs = 0;
-  size_t j = 0;
-  for (const TimedQuaternion& thigh : aThigh) {
-    if (thigh.timeUs < aFromUs) continue;
-    while (j + 1 < aShank.size() &&
-           std::llabs(aShank[j + 1].timeUs - thigh.timeUs) <= std::llabs(aShank[j].timeUs - thigh.timeUs)) {
-      ++j;
+void Validate(const BodyNetworkConfig& aConfig, const BodyRunOptions& aOptions) {
+  if (aConfig.nodes.empty()) throw std::invalid_argument("body network: no nodes");
+  if (aConfig.seconds <= 0.0) throw std::invalid_argument("body network: seconds must be > 0");
+  if (aConfig.channel < 11 || aConfig.channel > 26) throw std::invalid_argument("body network: channel 11..26");
+  for (const FaultConfig& fault : aOptions.faults) {
+    const bool needsNode = fault.kind != FaultKind::kCoordinatorRestart;
+    if (needsNode && (fault.node < 1 || static_cast<size_t>(fault.node) > aConfig.nodes.size())) {
+      throw std::invalid_argument("body network: fault node " + std::to_string(fault.node) + " is not one of 1.." +
+                                  std::to_string(aConfig.nodes.size()));
     }
-    if (j >= aShank.size() || std::llabs(aShank[j].timeUs - thigh.timeUs) > aHalfPeriodUs) continue;
-    const double measured = BodyModel::KneeFlexionDeg(thigh.q, aShank[j].q);
-    const double truth = BodyModel::KneeFlexionDeg(aThighTruth.Orientation(thigh.timeUs * 1e-6),
-                                                   aShankTruth.Orientation(aShank[j].timeUs * 1e-6));
-    sum += (measured - truth) * (measured - truth);
-    ++aPairs;
+    if (fault.at < 0.0 || fault.duration <= 0.0) {
+      throw std::invalid_argument("body network: a fault needs at >= 0 and duration > 0");
+    }
   }
-  return aPairs == 0 ? 0.0 : std::sqrt(sum / static_cast<double>(aPairs));
 }
 
 }  // namespace
@@ -129,212 +119,397 @@ BodyNetworkConfig LowerBody7Preset() {
   return config;
 }
 
-BodyNetworkResult RunBodyNetwork(const BodyNetworkConfig& aConfig) {
-  if (aConfig.nodes.empty()) throw std::invalid_argument("body network: no nodes");
-  if (aConfig.seconds <= 0.0) throw std::invalid_argument("body network: seconds must be > 0");
-  if (aConfig.channel < 11 || aConfig.channel > 26) throw std::invalid_argument("body network: channel 11..26");
-  const auto wallStart = std::chrono::steady_clock::now();
-
-  VirtualScheduler scheduler(aConfig.seed);
-  phy::Medium medium(scheduler, aConfig.seed);
-  medium.SetPropagationModel(std::make_unique<phy::OnBodyCm3Model>(phy::OnBodyCm3Params{}, aConfig.seed));
-  const BodyModel body(aConfig.body, aConfig.walk);
-
-  // The coordinator on the pelvis' back, 10 cm behind the mid-hip point.
-  const Placement coordinatorPlacement{Segment::kPelvis, Eigen::Vector3d(-0.10, 0, 0.05)};
-  SegmentTruth coordinatorTruth(body, coordinatorPlacement, aConfig.standSeconds);
-  auto toPosition = [](const Eigen::Vector3d& aP) { return phy::Position{aP.x(), aP.y(), aP.z()}; };
-  phy::SimRadioConfig radioConfig;
-  radioConfig.txPowerDbm = aConfig.txPowerDbm;
-  phy::SimRadio coordinatorRadio(medium, toPosition(coordinatorTruth.Position(0)), radioConfig);
-  ByteSink sink;
-  coordinator::CoordinatorDevice coordinator(scheduler, coordinatorRadio, scheduler.CreateRng(1),
-                                             scheduler.CreateRng(2), kCoordinatorIeee, sink);
-
-  std::vector<std::unique_ptr<SegmentTruth>> truths;
-  std::vector<std::unique_ptr<NodeDevice>> nodes;
-  for (size_t i = 0; i < aConfig.nodes.size(); ++i) {
-    truths.push_back(std::make_unique<SegmentTruth>(body, aConfig.nodes[i].placement, aConfig.standSeconds));
-    NodeDeviceConfig config;
-    config.ieeeAddress = kNodeIeeeBase + i + 1;
-    config.streamId = static_cast<uint32_t>(100 + 10 * i);
-    config.channelMask = 1u << aConfig.channel;
-    config.radio = radioConfig;
-    config.app.rateHz = aConfig.rateHz;
-    config.app.label = aConfig.nodes[i].label.c_str();
-    nodes.push_back(std::make_unique<NodeDevice>(scheduler, medium, toPosition(truths[i]->Position(0)),
-                                                 *truths[i], config));
-    if (nodes.back()->SettingsStatus() != Error::kNone) {
-      throw std::invalid_argument("body network: node settings rejected for " + aConfig.nodes[i].label);
-    }
-  }
-
-  // Decoded samples, by short address.
+struct BodyNetwork::Impl {
+  // Decoded samples of one node, by short address.
   struct Decoded {
     std::vector<TimedQuaternion> samples;
     std::vector<double> latencyMs;
     uint64_t lost = 0;
   };
-  std::map<uint16_t, Decoded> decoded;
-  host::HostLinkDecoder decoder([&](const host::Event& aEvent) {
-    if (const auto* sample = std::get_if<host::OrientationSample>(&aEvent)) {
-      Decoded& d = decoded[sample->header.shortAddress];
-      if (sample->header.flags & host::kSampleLost) {
-        ++d.lost;
-        return;
-      }
-      d.samples.push_back({sample->header.networkTimeUs, ToEigen(sample->quaternion)});
-      d.latencyMs.push_back(static_cast<double>(scheduler.Now() - sample->header.networkTimeUs) * 1e-3);
-    }
-  });
+  // What a node did in boots that a reboot fault ended.
+  struct PastBoots {
+    uint64_t samplesTaken = 0;
+    uint64_t framesSent = 0;
+    uint64_t macRetries = 0;
+    uint32_t reboots = 0;
+    uint16_t shortAddress = 0xffff;  // before the last reboot
+  };
 
-  std::unique_ptr<host::RecordingWriter> recording;
-  if (!aConfig.recordPath.empty()) recording = std::make_unique<host::RecordingWriter>(aConfig.recordPath);
-  auto deliver = [&] {
+  Impl(const BodyNetworkConfig& aConfig, const BodyRunOptions& aOptions)
+      : config(aConfig),
+        options(aOptions),
+        scheduler(aConfig.seed),
+        medium(scheduler, aConfig.seed),
+        body(MakeBodyModel(aConfig)),
+        coordinatorTruth(body, aConfig.coordinator, aConfig.standSeconds),
+        airtime(aConfig.channel),
+        decoder([this](const host::Event& aEvent) { HandleEvent(aEvent); }),
+        tick(scheduler, &Timer::Member<Impl, &Impl::HandleTick>, this),
+        joinTimer(scheduler, &Timer::Member<Impl, &Impl::HandleJoinTimer>, this) {
+    medium.SetPropagationModel(std::make_unique<phy::OnBodyCm3Model>(phy::OnBodyCm3Params{}, aConfig.seed));
+    medium.AddObserver(&airtime);
+    if (!options.pcapPath.empty()) {
+      sniffer = std::make_unique<phy::PcapSniffer>(medium, options.pcapPath);
+      if (!sniffer->Ok()) throw std::runtime_error("cannot write pcap '" + options.pcapPath + "'");
+    }
+    radioConfig.txPowerDbm = aConfig.txPowerDbm;
+    coordinatorRadio = std::make_unique<phy::SimRadio>(medium, ToPhy(coordinatorTruth.Position(0)), radioConfig);
+    StartCoordinator();
+    for (size_t i = 0; i < config.nodes.size(); ++i) {
+      flash.push_back(std::make_unique<SimFlash>());
+      truths.push_back(std::make_unique<SegmentTruth>(body, config.nodes[i].placement, config.standSeconds));
+      nodes.push_back(MakeNode(i));
+    }
+    past.resize(nodes.size());
+    if (!config.recordPath.empty()) recording = std::make_unique<host::RecordingWriter>(config.recordPath);
+    interference =
+        std::make_unique<InterferenceSources>(scheduler, medium, options.interference, config.seed, kInterfererStreamBase);
+    for (const FaultConfig& fault : options.faults) AddFault(fault);
+    tick.StartIn(kPositionUpdateUs);
+    joinTimer.StartAt(kCoordinatorFormUs);
+  }
+
+  ~Impl() { medium.RemoveObserver(&airtime); }
+
+  std::unique_ptr<NodeDevice> MakeNode(size_t aIndex) {
+    const BodyNodeSpec& spec = config.nodes[aIndex];
+    NodeDeviceConfig nodeConfig;
+    nodeConfig.ieeeAddress = kNodeIeeeBase + aIndex + 1;
+    nodeConfig.streamId = static_cast<uint32_t>(100 + 10 * aIndex);
+    nodeConfig.channelMask = 1u << config.channel;
+    nodeConfig.rxOnWhenIdle = !spec.rxOffWhenIdle;
+    nodeConfig.radio = radioConfig;
+    nodeConfig.radio.txPowerDbm = spec.txPowerDbm.value_or(config.txPowerDbm);
+    nodeConfig.app.rateHz = RateHz(aIndex);
+    nodeConfig.app.streamMode = ToStreamMode(spec.streamMode);
+    nodeConfig.app.algorithm = spec.algorithm;
+    nodeConfig.app.label = spec.label.c_str();
+    nodeConfig.frameCounterStore = flash[aIndex].get();  // survives a reboot, as flash does
+    const double t = static_cast<double>(scheduler.Now()) * 1e-6;
+    auto node = std::make_unique<NodeDevice>(scheduler, medium, ToPhy(truths[aIndex]->Position(t)), *truths[aIndex],
+                                             nodeConfig);
+    if (node->SettingsStatus() != Error::kNone) {
+      throw std::invalid_argument("body network: node settings rejected for " + config.nodes[aIndex].label);
+    }
+    if (coordinator) Commission(*node, nodeConfig.ieeeAddress);
+    return node;
+  }
+
+  uint16_t RateHz(size_t aIndex) const {
+    return config.nodes[aIndex].rateHz != 0 ? config.nodes[aIndex].rateHz : config.rateHz;
+  }
+
+  // Security: the coordinator admits a node it was commissioned with (the
+  // node's install code, as an installer would enter it).
+  void Commission(NodeDevice& aNode, uint64_t aIeee) {
+    IgnoreError(coordinator->App().CommissionNode(aIeee, aNode.InstallCode()));
+  }
+
+  void StartCoordinator() {
+    coordinator::CoordinatorDeviceSecurity security;
+    security.frameCounterStore = &coordinatorFlash;  // a restart resumes above every counter sent
+    coordinator = std::make_unique<coordinator::CoordinatorDevice>(
+        scheduler, *coordinatorRadio, scheduler.CreateRng(1), scheduler.CreateRng(2), kCoordinatorIeee, sink, security);
+    coordinator::CoordinatorConfig coordinatorConfig;
+    coordinatorConfig.nlme.channelMask = 1u << config.channel;
+    if (coordinator->App().Start(coordinatorConfig) != Error::kNone) {
+      throw std::runtime_error("body network: the coordinator did not start");
+    }
+    for (size_t i = 0; i < nodes.size(); ++i) {
+      if (nodes[i]) Commission(*nodes[i], kNodeIeeeBase + i + 1);
+    }
+  }
+
+  // Nodes are switched on 29 ms apart (spreads their 200 ms batch phases),
+  // each retrying its join until it succeeds.
+  void HandleJoinTimer() {
+    if (nextJoin >= nodes.size()) return;
+    if (nodes[nextJoin]) IgnoreError(nodes[nextJoin]->Join());
+    ++nextJoin;
+    if (nextJoin < nodes.size()) joinTimer.StartIn(kJoinStaggerUs);
+  }
+
+  void AddFault(const FaultConfig& aFault) {
+    std::function<void(bool)> action;
+    const size_t index = static_cast<size_t>(std::max(aFault.node, 1) - 1);
+    switch (aFault.kind) {
+      case FaultKind::kBlackout:
+        action = [this, index](bool aDown) { SetBlackout(index, aDown); };
+        break;
+      case FaultKind::kNodeReboot:
+        action = [this, index](bool aDown) { PowerNode(index, !aDown); };
+        break;
+      case FaultKind::kCoordinatorRestart:
+        action = [this](bool aDown) { PowerCoordinator(!aDown); };
+        break;
+    }
+    faults.push_back(std::make_unique<FaultAction>(scheduler, std::move(action)));
+    faults.back()->Schedule(static_cast<TimeUs>(aFault.at * 1e6),
+                            static_cast<TimeUs>((aFault.at + aFault.duration) * 1e6));
+  }
+
+  void SetBlackout(size_t aIndex, bool aDown) {
+    blackout.resize(nodes.size(), false);
+    blackout[aIndex] = aDown;
+    ApplyBlackout(aIndex);
+  }
+  void ApplyBlackout(size_t aIndex) {
+    if (!nodes[aIndex] || aIndex >= blackout.size()) return;
+    const uint32_t a = coordinatorRadio->NodeId();
+    const uint32_t b = nodes[aIndex]->Radio().NodeId();
+    if (blackout[aIndex]) {
+      medium.SetLinkPathLoss(a, b, kBlackoutLossDb);
+    } else {
+      medium.ClearLinkPathLoss(a, b);
+    }
+  }
+
+  // A reboot is a power cycle: the node (radio, MAC, NWK, app state) is
+  // gone while off and comes back as a fresh device that joins again.
+  void PowerNode(size_t aIndex, bool aOn) {
+    if (!aOn) {
+      if (!nodes[aIndex]) return;
+      const node::NodeAppCounters& counters = nodes[aIndex]->App().GetCounters();
+      past[aIndex].samplesTaken += counters.samplesTaken;
+      past[aIndex].framesSent += FramesSent(counters);
+      past[aIndex].macRetries += nodes[aIndex]->Mac().Counters().txRetries;
+      ++past[aIndex].reboots;
+      past[aIndex].shortAddress = nodes[aIndex]->ShortAddress();
+      nodes[aIndex].reset();
+      return;
+    }
+    if (nodes[aIndex]) return;
+    nodes[aIndex] = MakeNode(aIndex);
+    ApplyBlackout(aIndex);
+    if (aIndex < nextJoin) IgnoreError(nodes[aIndex]->Join());
+  }
+
+  // A coordinator restart loses its node table and network state; the
+  // radio (and its place on the medium) stays.
+  void PowerCoordinator(bool aOn) {
+    if (!aOn) {
+      if (!coordinator) return;
+      AccumulateCoordinatorFrames();
+      coordinator.reset();
+      IgnoreError(coordinatorRadio->Sleep());
+      return;
+    }
+    if (!coordinator) StartCoordinator();
+  }
+
+  static uint64_t FramesSent(const node::NodeAppCounters& aCounters) {
+    return uint64_t{aCounters.orientationBatchesSent} + aCounters.rawBatchesSent + aCounters.calibrationStatesSent +
+           aCounters.statusesSent + aCounters.infosSent + aCounters.responsesSent;
+  }
+
+  void AccumulateCoordinatorFrames() {
+    for (const coordinator::NodeRecord& record : coordinator->App().Nodes()) {
+      if (record.inUse) pastFramesReceived[record.shortAddress] += record.framesReceived;
+    }
+  }
+
+  // Moves the radios with the body and hands the host-link bytes on.
+  void HandleTick() {
+    const double t = static_cast<double>(scheduler.Now()) * 1e-6;
+    coordinatorRadio->SetPosition(ToPhy(coordinatorTruth.Position(t)));
+    for (size_t i = 0; i < nodes.size(); ++i) {
+      if (nodes[i]) nodes[i]->Radio().SetPosition(ToPhy(truths[i]->Position(t)));
+    }
+    Deliver();
+    tick.StartIn(kPositionUpdateUs);
+  }
+
+  void Deliver() {
     if (sink.pending.empty()) return;
     const ByteView bytes(sink.pending.data(), sink.pending.size());
     decoder.Feed(scheduler.Now(), bytes);
     if (recording) recording->Write(scheduler.Now(), bytes);
+    if (handler) handler(scheduler.Now(), bytes);
     sink.pending.clear();
-  };
-
-  // Moves the radios with the body and hands the host-link bytes to the decoder.
-  struct Ticker {
-    std::function<void()> fn;
-    void Handle() { fn(); }
-  } ticker;
-  Timer tick(scheduler, &Timer::Member<Ticker, &Ticker::Handle>, &ticker);
-  ticker.fn = [&] {
-    const double t = static_cast<double>(scheduler.Now()) * 1e-6;
-    coordinatorRadio.SetPosition(toPosition(coordinatorTruth.Position(t)));
-    for (size_t i = 0; i < nodes.size(); ++i) nodes[i]->Radio().SetPosition(toPosition(truths[i]->Position(t)));
-    deliver();
-    tick.StartIn(kPositionUpdateUs);
-  };
-  tick.StartIn(kPositionUpdateUs);
-
-  coordinator::CoordinatorConfig coordinatorConfig;
-  coordinatorConfig.nlme.channelMask = 1u << aConfig.channel;
-  if (coordinator.App().Start(coordinatorConfig) != Error::kNone) {
-    throw std::runtime_error("body network: the coordinator did not start");
   }
-  scheduler.RunFor(500000);
-  // Nodes switched on 29 ms apart (spreads their 200 ms batch phases), each
-  // retrying its join until it succeeds.
-  for (auto& node : nodes) {
-    IgnoreError(node->Join());
-    scheduler.RunFor(kJoinStaggerUs);
-  }
-  const TimeUs end = static_cast<TimeUs>(aConfig.seconds * 1e6);
-  scheduler.RunUntil(end);
-  tick.Stop();
-  deliver();
-  if (recording) recording->Close();
 
+  void HandleEvent(const host::Event& aEvent) {
+    const auto* sample = std::get_if<host::OrientationSample>(&aEvent);
+    if (sample == nullptr) return;
+    Decoded& d = decoded[sample->header.shortAddress];
+    if (sample->header.flags & host::kSampleLost) {
+      ++d.lost;
+      return;
+    }
+    d.samples.push_back({sample->header.networkTimeUs, ToEigen(sample->quaternion)});
+    // Latency: host receive time (virtual) minus the sample's network time
+    // (the nodes' network clocks run on the virtual time base).
+    d.latencyMs.push_back(static_cast<double>(scheduler.Now() - sample->header.networkTimeUs) * 1e-3);
+  }
+
+  BodyNetworkResult Summarise();
+
+  BodyNetworkConfig config;
+  BodyRunOptions options;
+  VirtualScheduler scheduler;
+  phy::Medium medium;
+  BodyModel body;
+  SegmentTruth coordinatorTruth;
+  AirtimeMeter airtime;
+  std::unique_ptr<phy::PcapSniffer> sniffer;
+  phy::SimRadioConfig radioConfig;
+  std::unique_ptr<phy::SimRadio> coordinatorRadio;
+  ByteSink sink;
+  SimFlash coordinatorFlash;
+  std::vector<std::unique_ptr<SimFlash>> flash;  // per node, outlives its NodeDevice
+  std::unique_ptr<coordinator::CoordinatorDevice> coordinator;
+  std::vector<std::unique_ptr<SegmentTruth>> truths;
+  std::vector<std::unique_ptr<NodeDevice>> nodes;
+  std::vector<PastBoots> past;
+  std::vector<bool> blackout;
+  std::map<uint16_t, uint64_t> pastFramesReceived;
+  std::map<uint16_t, Decoded> decoded;
+  host::HostLinkDecoder decoder;
+  std::unique_ptr<host::RecordingWriter> recording;
+  std::unique_ptr<InterferenceSources> interference;
+  std::vector<std::unique_ptr<FaultAction>> faults;
+  HostLinkHandler handler;
+  Timer tick;
+  Timer joinTimer;
+  size_t nextJoin = 0;
+  bool finished = false;
+  std::chrono::steady_clock::time_point wallStart = std::chrono::steady_clock::now();
+};
+
+BodyNetworkResult BodyNetwork::Impl::Summarise() {
   BodyNetworkResult result;
-  const int64_t fromUs = static_cast<int64_t>(aConfig.kneeFromSeconds * 1e6);
+  const int64_t fromUs = static_cast<int64_t>(config.kneeFromSeconds * 1e6);
   std::map<std::string, size_t> byLabel;
+  std::vector<double> allLatencies;
+  std::map<uint16_t, uint64_t> framesReceived = pastFramesReceived;
+  if (coordinator) {
+    for (const coordinator::NodeRecord& record : coordinator->App().Nodes()) {
+      if (record.inUse) framesReceived[record.shortAddress] += record.framesReceived;
+    }
+  }
   for (size_t i = 0; i < nodes.size(); ++i) {
     BodyNodeResult r;
-    r.label = aConfig.nodes[i].label;
-    r.joined = nodes[i]->IsJoined();
-    r.samplesExpected = nodes[i]->App().GetCounters().samplesTaken;
-    const Decoded& d = decoded[nodes[i]->ShortAddress()];
+    r.label = config.nodes[i].label;
+    r.samplesExpected = past[i].samplesTaken;
+    r.framesSent = past[i].framesSent;
+    r.macRetries = past[i].macRetries;
+    r.reboots = past[i].reboots;
+    if (nodes[i]) {
+      r.joined = nodes[i]->IsJoined();
+      r.shortAddress = nodes[i]->IsJoined() ? nodes[i]->ShortAddress() : past[i].shortAddress;
+      r.samplesExpected += nodes[i]->App().GetCounters().samplesTaken;
+      r.framesSent += FramesSent(nodes[i]->App().GetCounters());
+      r.macRetries += nodes[i]->Mac().Counters().txRetries;
+    }
+    const Decoded& d = decoded[r.shortAddress];
     r.samplesReceived = d.samples.size();
     r.samplesLost = d.lost;
     r.deliveredPercent = r.samplesExpected == 0 ? 0.0
                                                 : 100.0 * static_cast<double>(r.samplesReceived) /
                                                       static_cast<double>(r.samplesExpected);
-    for (const coordinator::NodeRecord& record : coordinator.App().Nodes()) {
-      if (!record.inUse || record.shortAddress != nodes[i]->ShortAddress() || record.framesReceived == 0) continue;
-      r.hasLink = true;
-      r.rssiDbm = record.rssiDbm;
-      r.lqi = record.lqi;
+    if (coordinator) {
+      for (const coordinator::NodeRecord& record : coordinator->App().Nodes()) {
+        if (!record.inUse || record.shortAddress != r.shortAddress || record.framesReceived == 0) continue;
+        r.hasLink = true;
+        r.rssiDbm = record.rssiDbm;
+        r.lqi = record.lqi;
+      }
     }
     r.latencyP50Ms = Percentile(d.latencyMs, 0.50);
     r.latencyP99Ms = Percentile(d.latencyMs, 0.99);
-    Eigen::Vector3d sq = Eigen::Vector3d::Zero();
-    size_t n = 0;
-    for (const TimedQuaternion& s : d.samples) {
-      if (s.timeUs < fromUs) continue;
-      const Eigen::Vector3d e = RollPitchYaw(truths[i]->Orientation(s.timeUs * 1e-6).conjugate() * s.q);
-      sq += e.cwiseProduct(e);
-      ++n;
-    }
-    if (n > 0) {
-      const Eigen::Vector3d rms = (sq / static_cast<double>(n)).cwiseSqrt() * kRadToDeg;
-      r.rmsRollDeg = rms.x();
-      r.rmsPitchDeg = rms.y();
-      r.rmsYawDeg = rms.z();
-    }
+    allLatencies.insert(allLatencies.end(), d.latencyMs.begin(), d.latencyMs.end());
+    const Eigen::Vector3d rms =
+        RmsRollPitchYawDeg(d.samples, fromUs, [&](double aSeconds) { return truths[i]->Orientation(aSeconds); });
+    r.rmsRollDeg = rms.x();
+    r.rmsPitchDeg = rms.y();
+    r.rmsYawDeg = rms.z();
     result.samplesExpected += r.samplesExpected;
     result.samplesReceived += r.samplesReceived;
+    result.framesSent += r.framesSent;
+    result.framesDelivered += framesReceived[r.shortAddress];
     byLabel[r.label] = i;
     result.nodes.push_back(r);
   }
   result.deliveryRatio = result.samplesExpected == 0 ? 0.0
                                                      : static_cast<double>(result.samplesReceived) /
                                                            static_cast<double>(result.samplesExpected);
-  const int64_t halfPeriodUs = 500000 / aConfig.rateHz;
+  if (!allLatencies.empty()) {
+    result.latencyMeanMs =
+        std::accumulate(allLatencies.begin(), allLatencies.end(), 0.0) / static_cast<double>(allLatencies.size());
+  }
+  result.latencyP99Ms = Percentile(allLatencies, 0.99);
   auto knee = [&](const char* aThigh, const char* aShank, size_t& aPairs) {
     aPairs = 0;
     if (!byLabel.count(aThigh) || !byLabel.count(aShank)) return 0.0;
     const size_t a = byLabel[aThigh], b = byLabel[aShank];
-    return KneeRms(decoded[nodes[a]->ShortAddress()].samples, decoded[nodes[b]->ShortAddress()].samples,
-                   *truths[a], *truths[b], fromUs, halfPeriodUs, aPairs);
+    const int64_t halfPeriodUs = 500000 / RateHz(a);
+    return KneeRmsDeg(decoded[result.nodes[a].shortAddress].samples, decoded[result.nodes[b].shortAddress].samples,
+                      fromUs, halfPeriodUs, aPairs, [&](int64_t aThighUs, int64_t aShankUs) {
+                        return BodyModel::KneeFlexionDeg(truths[a]->Orientation(aThighUs * 1e-6),
+                                                         truths[b]->Orientation(aShankUs * 1e-6));
+                      });
   };
   result.kneeRmsErrorLeftDeg = knee("thigh_l", "shank_l", result.kneePairsLeft);
   result.kneeRmsErrorRightDeg = knee("thigh_r", "shank_r", result.kneePairsRight);
-  result.simSeconds = aConfig.seconds;
-  result.wallSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-  result.hostLinkBytes = std::move(sink.all);
+  result.simSeconds = static_cast<double>(scheduler.Now()) * 1e-6;
+  result.channelUtilisation =
+      scheduler.Now() > 0 ? static_cast<double>(airtime.Airtime()) / static_cast<double>(scheduler.Now()) : 0.0;
+  result.airFrames = airtime.Frames();
+  result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  result.hostLinkBytes = sink.all;
   return result;
 }
 
-std::string FormatBodyNetworkText(const BodyNetworkResult& aResult) {
-  std::ostringstream out;
-  char line[256];
-  std::snprintf(line, sizeof(line), "%-8s %6s %9s %6s %8s %8s %5s %4s %8s %8s %8s\n", "label", "joined",
-                "delivered", "lost", "p50_ms", "p99_ms", "rssi", "lqi", "roll_deg", "pitch_deg", "yaw_deg");
-  out << line;
-  for (const BodyNodeResult& n : aResult.nodes) {
-    const std::string rssi = n.hasLink ? std::to_string(n.rssiDbm) : "-";
-    const std::string lqi = n.hasLink ? std::to_string(n.lqi) : "-";
-    std::snprintf(line, sizeof(line), "%-8s %6s %8.2f%% %6llu %8.1f %8.1f %5s %4s %8.2f %8.2f %8.2f\n",
-                  n.label.c_str(), n.joined ? "yes" : "no", n.deliveredPercent,
-                  static_cast<unsigned long long>(n.samplesLost), n.latencyP50Ms, n.latencyP99Ms, rssi.c_str(),
-                  lqi.c_str(), n.rmsRollDeg, n.rmsPitchDeg, n.rmsYawDeg);
-    out << line;
-  }
-  std::snprintf(line, sizeof(line),
-                "network: samples %llu/%llu delivery_ratio %.4f knee_rms_left %.2f deg knee_rms_right %.2f deg "
-                "sim_seconds %.1f wall_seconds %.2f\n",
-                static_cast<unsigned long long>(aResult.samplesReceived),
-                static_cast<unsigned long long>(aResult.samplesExpected), aResult.deliveryRatio,
-                aResult.kneeRmsErrorLeftDeg, aResult.kneeRmsErrorRightDeg, aResult.simSeconds, aResult.wallSeconds);
-  out << line;
-  return out.str();
+BodyNetwork::BodyNetwork(const BodyNetworkConfig& aConfig, const BodyRunOptions& aOptions) {
+  Validate(aConfig, aOptions);
+  mImpl = std::make_unique<Impl>(aConfig, aOptions);
 }
 
-std::string FormatBodyNetworkJson(const BodyNetworkResult& aResult) {
-  std::ostringstream out;
-  out << "{\"nodes\":[";
-  for (size_t i = 0; i < aResult.nodes.size(); ++i) {
-    const BodyNodeResult& n = aResult.nodes[i];
-    out << (i ? "," : "") << "{\"label\":\"" << n.label << "\",\"joined\":" << (n.joined ? "true" : "false")
-        << ",\"delivered_percent\":" << n.deliveredPercent << ",\"lost_samples\":" << n.samplesLost
-        << ",\"latency_p50_ms\":" << n.latencyP50Ms << ",\"latency_p99_ms\":" << n.latencyP99Ms
-        << ",\"rssi_dbm\":" << (n.hasLink ? std::to_string(n.rssiDbm) : "null")
-        << ",\"lqi\":" << (n.hasLink ? std::to_string(n.lqi) : "null") << ",\"rms_roll_deg\":" << n.rmsRollDeg << ",\"rms_pitch_deg\":" << n.rmsPitchDeg
-        << ",\"rms_yaw_deg\":" << n.rmsYawDeg << "}";
+BodyNetwork::~BodyNetwork() = default;
+
+void BodyNetwork::SetHostLinkHandler(HostLinkHandler aHandler) { mImpl->handler = std::move(aHandler); }
+
+void BodyNetwork::InjectHostBytes(ByteView aBytes) {
+  if (mImpl->coordinator) mImpl->coordinator->App().FeedHostBytes(aBytes);  // a restarting coordinator hears nothing
+}
+
+void BodyNetwork::RunUntil(TimeUs aTime) { mImpl->scheduler.RunUntil(std::min(aTime, End())); }
+
+TimeUs BodyNetwork::Now() const { return mImpl->scheduler.Now(); }
+
+TimeUs BodyNetwork::End() const { return static_cast<TimeUs>(mImpl->config.seconds * 1e6); }
+
+size_t BodyNetwork::NodeCount() const { return mImpl->nodes.size(); }
+
+NodeDevice& BodyNetwork::Node(size_t aIndex) {
+  if (aIndex >= mImpl->nodes.size() || !mImpl->nodes[aIndex]) throw std::out_of_range("body network: no such node");
+  return *mImpl->nodes[aIndex];
+}
+
+BodyNetworkResult BodyNetwork::Finish() {
+  if (mImpl->finished) throw std::logic_error("body network: Finish() called twice");
+  mImpl->finished = true;
+  mImpl->tick.Stop();
+  mImpl->interference->StopAll();
+  mImpl->Deliver();
+  if (mImpl->recording) mImpl->recording->Close();
+  if (mImpl->sniffer) {
+    mImpl->sniffer->Flush();
+    if (!mImpl->sniffer->Ok()) throw std::runtime_error("write to pcap '" + mImpl->options.pcapPath + "' failed");
   }
-  out << "],\"network\":{\"samples_expected\":" << aResult.samplesExpected
-      << ",\"samples_delivered\":" << aResult.samplesReceived << ",\"delivery_ratio\":" << aResult.deliveryRatio
-      << ",\"knee_rms_error_left_deg\":" << aResult.kneeRmsErrorLeftDeg
-      << ",\"knee_rms_error_right_deg\":" << aResult.kneeRmsErrorRightDeg << ",\"sim_seconds\":" << aResult.simSeconds
-      << ",\"wall_seconds\":" << aResult.wallSeconds << "}}";
-  return out.str();
+  return mImpl->Summarise();
+}
+
+BodyNetworkResult RunBodyNetwork(const BodyNetworkConfig& aConfig, const BodyRunOptions& aOptions) {
+  BodyNetwork network(aConfig, aOptions);
+  constexpr TimeUs kProgressStep = 100000;
+  while (!network.Done()) {
+    network.RunUntil(network.Now() + kProgressStep);
+    if (aOptions.progress) {
+      aOptions.progress(static_cast<double>(network.Now()) / static_cast<double>(network.End()));
+    }
+  }
+  return network.Finish();
 }
 
 }  // namespace bsn::sim

@@ -6,8 +6,6 @@
 
 namespace bsn::sim {
 
-namespace {
-
 std::string JsonString(const std::string& aText) {
   std::string out = "\"";
   for (const char c : aText) {
@@ -31,8 +29,6 @@ std::string JsonNumber(double aValue) {
   std::snprintf(text, sizeof(text), "%.6g", aValue);
   return text;
 }
-
-}  // namespace
 
 std::string FormatSummaryText(const RunSummary& aSummary) {
   std::ostringstream out;

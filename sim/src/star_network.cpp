@@ -16,7 +16,7 @@
 #include "bsn/phy/pcap_sniffer.hpp"
 #include "bsn/phy/sim_radio.hpp"
 #include "bsn/phy/trace_hasher.hpp"
-#include "bsn/phy/wifi_interferer.hpp"
+#include "bsn/sim/air_monitor.hpp"
 #include "bsn/sim/channel_setup.hpp"
 #include "bsn/stack/virtual_scheduler.hpp"
 
@@ -183,44 +183,6 @@ class Coordinator : public MacUpper {
   std::vector<std::unique_ptr<Device>>* mDevices = nullptr;
 };
 
-// Sums the airtime of every 802.15.4 frame (channel utilisation).
-class AirtimeMeter : public phy::MediumObserver {
- public:
-  void HandleTxStart(const phy::TxTrace& aTx) override {
-    if (!aTx.isFrame) return;
-    mAirtime += aTx.end - aTx.start;
-    ++mFrames;
-  }
-  TimeUs Airtime() const { return mAirtime; }
-  uint64_t Frames() const { return mFrames; }
-
- private:
-  TimeUs mAirtime = 0;
-  uint64_t mFrames = 0;
-};
-
-// A fault fires once (down edge) and again after its duration (up edge).
-class FaultAction {
- public:
-  FaultAction(Scheduler& aScheduler, std::function<void(bool)> aAction)
-      : mTimer(aScheduler, &Timer::Member<FaultAction, &FaultAction::Fire>, this), mAction(std::move(aAction)) {}
-  void Schedule(TimeUs aDown, TimeUs aUp) {
-    mUp = aUp;
-    mTimer.StartAt(aDown);
-  }
-
- private:
-  void Fire() {
-    mAction(!mIsDown);
-    mIsDown = !mIsDown;
-    if (mIsDown) mTimer.StartAt(mUp);
-  }
-  Timer mTimer;
-  std::function<void(bool)> mAction;
-  TimeUs mUp = 0;
-  bool mIsDown = false;
-};
-
 double Percentile(std::vector<TimeUs>& aValues, double aFraction) {
   if (aValues.empty()) return 0.0;
   std::sort(aValues.begin(), aValues.end());
@@ -267,24 +229,7 @@ RunSummary RunStar(const Scenario& aScenario, const RunOptions& aOptions) {
     devices.back()->StartAt(static_cast<TimeUs>(placement.Uniform(static_cast<uint32_t>(nominalPeriod))));
   }
 
-  std::vector<std::unique_ptr<phy::WifiInterferer>> interferers;
-  std::vector<std::unique_ptr<Timer>> interfererStarts;
-  for (size_t i = 0; i < aScenario.interference.size(); ++i) {
-    const InterferenceConfig& source = aScenario.interference[i];
-    phy::WifiInterfererConfig config;
-    config.centreMhz = source.centreMhz;
-    config.bandwidthMhz = source.bandwidthMhz;
-    config.dutyCycle = source.dutyCycle;
-    config.burstUs = source.burstUs;
-    config.powerDbm = source.powerDbm;
-    config.position = ToPosition(source.position);
-    interferers.push_back(
-        std::make_unique<phy::WifiInterferer>(medium, config, aScenario.seed, kInterfererStreamBase + i));
-    interfererStarts.push_back(std::make_unique<Timer>(
-        scheduler, [](void* aContext) { static_cast<phy::WifiInterferer*>(aContext)->Start(); },
-        interferers.back().get()));
-    interfererStarts.back()->StartAt(static_cast<TimeUs>(source.start * 1e6));
-  }
+  InterferenceSources interferers(scheduler, medium, aScenario.interference, aScenario.seed, kInterfererStreamBase);
 
   std::vector<std::unique_ptr<FaultAction>> faults;
   for (const FaultConfig& fault : aScenario.faults) {
@@ -323,7 +268,7 @@ RunSummary RunStar(const Scenario& aScenario, const RunOptions& aOptions) {
     if (aOptions.progress) aOptions.progress(static_cast<double>(t) / static_cast<double>(end));
   }
   for (auto& device : devices) device->StopGenerating();
-  for (auto& interferer : interferers) interferer->Stop();
+  interferers.StopAll();
   // Let frames in flight finish: the worst case with the default PIB is
   // (macMaxFrameRetries + 1) x (5 backoffs + airtime + ACK wait), well under 0.5 s.
   scheduler.RunFor(500000);

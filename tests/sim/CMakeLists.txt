@@ -12,3 +12,6 @@ set_tests_properties(sim_cli_test PROPERTIES LABELS unit)
 
 # lower-body-7 walking through coordinator, nodes and the host SDK.
 bsn_add_test(sim_body_test SOURCES body_network_test.cpp LIBS bsn_sim_body)
+
+# Real-time serving: TCP clients, the pty, the sim: URI (at most ~2 s wall each).
+bsn_add_test(sim_serve_test SOURCES realtime_serve_test.cpp LIBS bsn_sim_serve)

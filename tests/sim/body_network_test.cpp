@@ -6,8 +6,11 @@
 
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <string>
+#include <vector>
 
+#include "bsn/host/decoder.hpp"
 #include "bsn/sim/body_network.hpp"
 
 namespace bsn::sim {
@@ -63,6 +66,133 @@ TEST(BodyNetworkTest, SameSeedSameBytesOtherSeedOtherBytes) {
   ASSERT_GT(a.hostLinkBytes.size(), 10000u);
   EXPECT_EQ(a.hostLinkBytes, b.hostLinkBytes);
   EXPECT_NE(a.hostLinkBytes, c.hostLinkBytes);
+}
+
+}  // namespace
+}  // namespace bsn::sim
+
+namespace bsn::sim {
+namespace {
+
+// Stepping in uneven chunks gives the same run as the one-shot call: the
+// same host-link bytes, handed over in the same batches at the same times.
+TEST(BodyNetworkStepTest, SteppedRunEqualsOneShotRun) {
+  const BodyNetworkConfig config = Walk(21, 4.0);
+  const BodyNetworkResult oneShot = RunBodyNetwork(config);
+
+  BodyNetwork network(config);
+  std::vector<uint8_t> handed;
+  TimeUs lastTime = -1;
+  bool timesIncrease = true;
+  network.SetHostLinkHandler([&](TimeUs aTime, ByteView aBytes) {
+    timesIncrease = timesIncrease && aTime > lastTime;
+    lastTime = aTime;
+    handed.insert(handed.end(), aBytes.data, aBytes.data + aBytes.size);
+  });
+  const TimeUs steps[] = {3000, 17000, 250000, 1, 99999};
+  for (size_t i = 0; !network.Done(); ++i) network.RunUntil(network.Now() + steps[i % 5]);
+  EXPECT_EQ(network.Now(), network.End());
+  const BodyNetworkResult stepped = network.Finish();
+
+  ASSERT_GT(oneShot.hostLinkBytes.size(), 5000u);
+  EXPECT_EQ(stepped.hostLinkBytes, oneShot.hostLinkBytes);
+  EXPECT_EQ(handed, oneShot.hostLinkBytes);  // the handler saw every byte
+  EXPECT_TRUE(timesIncrease);
+  EXPECT_EQ(stepped.samplesReceived, oneShot.samplesReceived);
+}
+
+// The summary's network keys: frames and samples add up over the nodes,
+// latency and channel utilisation are in a plausible range for 7 nodes at
+// 50 Hz in 200 ms batches.
+TEST(BodyNetworkStepTest, NetworkSummaryAddsUp) {
+  const BodyNetworkResult result = RunBodyNetwork(Walk(5, 5.0));
+  uint64_t framesSent = 0, samples = 0;
+  for (const BodyNodeResult& node : result.nodes) {
+    framesSent += node.framesSent;
+    samples += node.samplesReceived;
+    EXPECT_GT(node.framesSent, 10u) << node.label;
+    EXPECT_GT(node.latencyP99Ms, node.latencyP50Ms * 0.99) << node.label;
+  }
+  EXPECT_EQ(result.framesSent, framesSent);
+  EXPECT_EQ(result.samplesReceived, samples);
+  EXPECT_GT(result.framesDelivered, framesSent * 95 / 100);
+  EXPECT_LE(result.framesDelivered, framesSent);
+  // A batch waits up to one batch period (200 ms) before it is sent.
+  EXPECT_GT(result.latencyMeanMs, 5.0);
+  EXPECT_LT(result.latencyP99Ms, 400.0);
+  EXPECT_GT(result.channelUtilisation, 0.005);
+  EXPECT_LT(result.channelUtilisation, 0.5);
+  EXPECT_GT(result.airFrames, framesSent);  // ACKs and beacons-free joins add frames
+  EXPECT_DOUBLE_EQ(result.simSeconds, 5.0);
+}
+
+BodyRunOptions OneFault(FaultKind aKind, double aAt, double aDuration, int aNode) {
+  BodyRunOptions options;
+  FaultConfig fault;
+  fault.kind = aKind;
+  fault.at = aAt;
+  fault.duration = aDuration;
+  fault.node = aNode;
+  options.faults.push_back(fault);
+  return options;
+}
+
+// Decodes host-link bytes the way an application does and returns the
+// host SDK's per-node summaries, by label.
+std::map<std::string, host::NodeSummary> HostCounts(const std::vector<uint8_t>& aBytes) {
+  host::HostLinkDecoder decoder([](const host::Event&) {});
+  decoder.Feed(0, ByteView(aBytes.data(), aBytes.size()));
+  std::map<std::string, host::NodeSummary> byLabel;
+  for (const host::NodeSummary& node : decoder.Nodes()) byLabel[node.label] = node;
+  return byLabel;
+}
+
+// A 2 s link blackout of thigh_l (node 2) from t = 4 s: the host SDK counts
+// about 2 s x 50 Hz lost samples for that node (the MAC's retries and queue
+// save a few at the edges), and none for the others.
+TEST(BodyNetworkFaultTest, BlackoutIsAGapOfItsLengthInTheHostCounts) {
+  const BodyNetworkResult result = RunBodyNetwork(Walk(3, 8.0), OneFault(FaultKind::kBlackout, 4.0, 2.0, 2));
+  const auto counts = HostCounts(result.hostLinkBytes);
+  ASSERT_TRUE(counts.count("thigh_l"));
+  const uint64_t lost = counts.at("thigh_l").Primary().loss.samplesLost;
+  EXPECT_GE(lost, 85u);
+  EXPECT_LE(lost, 105u);
+  EXPECT_EQ(result.nodes[1].samplesLost, lost);  // the run's summary agrees with the host SDK
+  for (const auto& [label, node] : counts) {
+    if (label != "thigh_l") EXPECT_EQ(node.Primary().loss.samplesLost, 0u) << label;
+  }
+}
+
+// A node reboot (power off 1.5 s at t = 4 s): the node is rebuilt, takes
+// no samples while off, joins again (the coordinator reports it) and boots
+// its application again (a second NodeInfo reaches the host).
+TEST(BodyNetworkFaultTest, RebootedNodeIsSilentWhileOffThenRejoins) {
+  const BodyNetworkResult result =
+      RunBodyNetwork(Walk(4, 9.0), OneFault(FaultKind::kNodeReboot, 4.0, 1.5, 4));  // shank_l
+  const BodyNodeResult& shank = result.nodes[3];
+  EXPECT_EQ(shank.reboots, 1u);
+  EXPECT_TRUE(shank.joined);
+  // 9 s at 50 Hz less the 1.5 s off, the first join and the rejoin (each
+  // under 1.3 s: scan, association, key transport, app start).
+  EXPECT_LT(shank.samplesExpected, static_cast<uint64_t>((9.0 - 1.5) * 50));
+  EXPECT_GT(shank.samplesExpected, static_cast<uint64_t>((9.0 - 1.5 - 2 * 1.3) * 50));
+  size_t infos = 0, joins = 0;
+  host::HostLinkDecoder decoder([&](const host::Event& aEvent) {
+    if (const auto* info = std::get_if<host::NodeInfoUpdate>(&aEvent)) {
+      if (info->header.shortAddress == shank.shortAddress) ++infos;
+    } else if (const auto* event = std::get_if<host::CoordinatorEventUpdate>(&aEvent)) {
+      const bool joined = event->kind == host::CoordinatorEventUpdate::Kind::kNodeJoined ||
+                          event->kind == host::CoordinatorEventUpdate::Kind::kNodeRejoined;
+      if (joined && event->shortAddress == shank.shortAddress) ++joins;
+    }
+  });
+  decoder.Feed(0, ByteView(result.hostLinkBytes.data(), result.hostLinkBytes.size()));
+  EXPECT_EQ(infos, 2u);  // one per boot
+  EXPECT_EQ(joins, 2u);
+  // The other nodes did not notice.
+  for (size_t i = 0; i < result.nodes.size(); ++i) {
+    if (i != 3) EXPECT_EQ(result.nodes[i].samplesLost, 0u) << result.nodes[i].label;
+  }
 }
 
 }  // namespace

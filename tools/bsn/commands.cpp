@@ -14,6 +14,7 @@ void RegisterFusionCommand(CLI::App& aApp);
 void RegisterCalibCommand(CLI::App& aApp);
 void RegisterBenchCommand(CLI::App& aApp);
 void RegisterSimCommand(CLI::App& aApp);
+void RegisterSimStreamScheme(CLI::App& aApp);
 void RegisterRangetestCommand(CLI::App& aApp);
 void RegisterViewCommand(CLI::App& aApp);
 
@@ -30,6 +31,7 @@ void RegisterAllCommands(CLI::App& aApp) {
   RegisterCalibCommand(aApp);
   RegisterBenchCommand(aApp);
   RegisterSimCommand(aApp);
+  RegisterSimStreamScheme(aApp);
   RegisterRangetestCommand(aApp);
   RegisterViewCommand(aApp);
 }

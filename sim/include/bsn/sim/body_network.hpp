@@ -2,52 +2,51 @@
 // waist, one NodeDevice per body segment fed by the walking body model,
 // on-body CM3 path loss between the moving node positions, and the
 // coordinator's host-link bytes decoded in-process by host_sdk's
-// HostLinkDecoder. Host only.
+// HostLinkDecoder. BodyNetwork is steppable (RunUntil), so a real-time
+// runner can pace it to the wall clock, serve its host link and feed host
+// commands back in; RunBodyNetwork() runs it to the end in one call. Host
+// only.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "bsn/sim/body/body_model.hpp"
+#include "bsn/sim/body_network_config.hpp"
+#include "bsn/sim/scenario.hpp"
+#include "bsn/stack/bytes.hpp"
+#include "bsn/stack/time.hpp"
 
 namespace bsn::sim {
-
-struct BodyNodeSpec {
-  std::string label;
-  Placement placement;
-};
-
-struct BodyNetworkConfig {
-  uint64_t seed = 1;
-  double seconds = 30.0;
-  double standSeconds = 3.0;  // standing still before walking starts
-  uint16_t rateHz = 50;
-  uint8_t channel = 15;
-  int8_t txPowerDbm = 0;
-  WalkParams walk;
-  BodyDimensions body;
-  std::vector<BodyNodeSpec> nodes;
-  // Knee error is measured after this time (fusion settled, walking).
-  double kneeFromSeconds = 5.0;
-  // When set, the host link is written there as a .bsnrec (host time =
-  // virtual time), as `bsn record` would write it.
-  std::string recordPath;
-};
 
 // lower-body-7: pelvis, both thighs, shanks and feet (sensor 5 cm in front
 // of each segment, mid-thigh and mid-shank).
 BodyNetworkConfig LowerBody7Preset();
 
+// What a body run adds to a plain config: faults and interference from the
+// scenario's [[fault]] / [[interference]] tables, an air capture, progress.
+struct BodyRunOptions {
+  std::vector<FaultConfig> faults;  // FaultConfig::node: 1-based index into BodyNetworkConfig::nodes
+  std::vector<InterferenceConfig> interference;
+  std::string pcapPath;  // every frame on the air (LINKTYPE 195); empty: none
+  // Called every simulated 0.1 s with the fraction done (RunBodyNetwork only).
+  std::function<void(double)> progress;
+};
+
 struct BodyNodeResult {
   std::string label;
+  uint16_t shortAddress = 0xffff;
   bool joined = false;
-  uint64_t samplesExpected = 0;  // samples the node took
-  uint64_t samplesReceived = 0;
+  uint64_t samplesExpected = 0;  // samples the node took (every boot summed)
+  uint64_t samplesReceived = 0;  // decoded by the host SDK
   uint64_t samplesLost = 0;      // lost slots the decoder reported
   double deliveredPercent = 0.0;
-  double latencyP50Ms = 0.0;
+  uint64_t framesSent = 0;       // MAC data frames the node sent (retries not counted)
+  uint64_t macRetries = 0;
+  uint32_t reboots = 0;          // node_reboot faults applied
+  double latencyP50Ms = 0.0;     // sample time to host receive time
   double latencyP99Ms = 0.0;
   // The node's last frame as the coordinator's node table holds it
   // (hasLink false if no frame arrived).
@@ -63,7 +62,13 @@ struct BodyNetworkResult {
   std::vector<BodyNodeResult> nodes;
   uint64_t samplesExpected = 0;
   uint64_t samplesReceived = 0;
-  double deliveryRatio = 0.0;
+  double deliveryRatio = 0.0;  // samplesReceived / samplesExpected
+  uint64_t framesSent = 0;       // MAC data frames sent by every node
+  uint64_t framesDelivered = 0;  // node frames the coordinator forwarded to the host
+  double latencyMeanMs = 0.0;
+  double latencyP99Ms = 0.0;
+  double channelUtilisation = 0.0;  // airtime of every frame on the coordinator's channel / sim time
+  uint64_t airFrames = 0;
   double kneeRmsErrorLeftDeg = 0.0;
   double kneeRmsErrorRightDeg = 0.0;
   size_t kneePairsLeft = 0;
@@ -73,9 +78,47 @@ struct BodyNetworkResult {
   std::vector<uint8_t> hostLinkBytes;  // everything the coordinator sent to the host
 };
 
-// Runs the network; throws std::invalid_argument on a bad configuration
-// (host::RecordingError if the recording cannot be written).
-BodyNetworkResult RunBodyNetwork(const BodyNetworkConfig& aConfig);
+class BodyNetwork {
+ public:
+  // Host-link bytes as the coordinator's UART would hand them over, with
+  // the virtual time they left (every 10 ms of virtual time, batched).
+  using HostLinkHandler = std::function<void(TimeUs aTime, ByteView aBytes)>;
+
+  // Builds and powers the network (the coordinator forms at 0, nodes join
+  // from 0.5 s, 29 ms apart). Throws std::invalid_argument on a bad
+  // configuration or option, host::RecordingError / std::runtime_error if
+  // the recording or pcap cannot be written.
+  explicit BodyNetwork(const BodyNetworkConfig& aConfig, const BodyRunOptions& aOptions = {});
+  ~BodyNetwork();
+  BodyNetwork(const BodyNetwork&) = delete;
+  BodyNetwork& operator=(const BodyNetwork&) = delete;
+
+  // Also called for bytes after Finish() flushed them. Set before running.
+  void SetHostLinkHandler(HostLinkHandler aHandler);
+  // Bytes from the host (commands) reach the coordinator's UART now.
+  void InjectHostBytes(ByteView aBytes);
+
+  // Runs virtual time up to aTime (no further than the end, config.seconds).
+  void RunUntil(TimeUs aTime);
+  TimeUs Now() const;
+  TimeUs End() const;
+  bool Done() const { return Now() >= End(); }
+
+  // Flushes the host link, closes the recording and the pcap and
+  // summarises (call once, after the last RunUntil).
+  BodyNetworkResult Finish();
+
+  // For tests and tools.
+  size_t NodeCount() const;
+  class NodeDevice& Node(size_t aIndex);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> mImpl;
+};
+
+// Runs the network to the end; throws as BodyNetwork's constructor does.
+BodyNetworkResult RunBodyNetwork(const BodyNetworkConfig& aConfig, const BodyRunOptions& aOptions = {});
 
 std::string FormatBodyNetworkText(const BodyNetworkResult& aResult);
 std::string FormatBodyNetworkJson(const BodyNetworkResult& aResult);

@@ -44,6 +44,11 @@ struct RunSummary {
   NetworkSummary network;
 };
 
+// JSON helpers shared by the run summaries: a quoted, escaped string; a
+// number with 6 significant digits, or null when not finite.
+std::string JsonString(const std::string& aText);
+std::string JsonNumber(double aValue);
+
 // The summary as a table for a terminal.
 std::string FormatSummaryText(const RunSummary& aSummary);
 // The summary as one JSON object {"scenario", "seed", "nodes": [...], "network": {...}}.
