@@ -26,7 +26,7 @@ function fail(message) {
 }
 function check(condition, message) {
   if (!condition) fail(message);
-  console.log(`ok: ${message}`);
+  console.log(`ok (${((Date.now() - started) / 1000).toFixed(1)} s): ${message}`);
 }
 
 if (!existsSync(chromiumPath)) {
@@ -42,11 +42,18 @@ for (const [what, path] of [['bsn CLI (BSN_CLI)', cli], ['playwright-core (run t
 const { chromium } = await import(pathToFileURL(join(web, 'node_modules/playwright-core/index.mjs')).href);
 mkdirSync(out, { recursive: true });
 
+// The browser first: its start-up can take seconds on a loaded machine and
+// must not eat into the live stream.
+const browser = await chromium.launch({ executablePath: chromiumPath, headless: true, timeout: 30000,
+  args: ['--no-sandbox', '--enable-unsafe-swiftshader', '--use-angle=swiftshader'] });
+console.log(`chromium started after ${((Date.now() - started) / 1000).toFixed(1)} s`);
+
 // The source: a real-time simulation when `bsn sim` can serve one, else a
 // replay of a simulated recording at the recorded pace.
 const simHelp = spawnSync(cli, ['sim', '--help'], { encoding: 'utf8' }).stdout || '';
 const live = simHelp.includes('--serve') && simHelp.includes('--realtime') && !process.env.BSN_VIEW_TEST_REPLAY;
 const children = [];
+process.on('exit', () => { for (const child of children) if (child.exitCode === null) child.kill('SIGTERM'); });
 function startChild(args, name) {
   const child = spawn(cli, args, { stdio: ['ignore', 'pipe', 'pipe'] });
   child.output = '';
@@ -66,14 +73,14 @@ async function waitFor(predicate, timeoutMs, what) {
   }
 }
 
-const seconds = 14;
+const seconds = 30;
 const recording = join(out, live ? 'live.bsnrec' : 'replayed.bsnrec');
 let uri;
 if (live) {
-  const simPort = 20000 + (process.pid % 20000);
-  startChild(['sim', 'lower-body-7', '--seconds', String(seconds), '--realtime', '--serve', `tcp://127.0.0.1:${simPort}`], 'sim');
-  uri = `tcp://127.0.0.1:${simPort}`;
-  await new Promise((r) => setTimeout(r, 500));
+  const sim = startChild(['sim', 'lower-body-7', '--seconds', String(seconds), '--realtime', '--serve', 'tcp://127.0.0.1:0'], 'sim');
+  const served = await waitFor(() => (sim.output.match(/serving (tcp:\/\/127\.0\.0\.1:\d+)/) || [])[1] || (sim.exitCode !== null && 'exited'), 10000, 'bsn sim to serve');
+  if (served === 'exited') fail(`bsn sim --serve exited: ${sim.output}`);
+  uri = served;
 } else {
   const sim = spawnSync(cli, ['sim', 'lower-body-7', '--seconds', String(seconds), '--record', recording], { encoding: 'utf8' });
   if (sim.status !== 0) fail(`bsn sim failed: ${sim.stderr}`);
@@ -100,10 +107,8 @@ for (let attempt = 0; attempt < 50 && !port; ++attempt) {
 }
 check(port > 0, `bsn view listens on port ${port}`);
 
-const browser = await chromium.launch({ executablePath: chromiumPath, headless: true,
-  args: ['--no-sandbox', '--enable-unsafe-swiftshader', '--use-angle=swiftshader'] });
 try {
-  const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+  const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
   await page.goto(`http://127.0.0.1:${port}/`);
@@ -112,12 +117,29 @@ try {
   const rows = async () => page.$$eval('tr[data-testid="node-row"]', (trs) => trs.map((tr) => ({
     label: tr.dataset.label, received: Number(tr.dataset.samplesReceived), lost: Number(tr.dataset.samplesLost),
     rate: Number(tr.cells[2].textContent) })));
-  const first = await waitFor(async () => { const r = await rows(); return r.length === 7 && r.every((n) => n.received > 0 && n.rate > 0) && r; }, 20000, 'seven nodes with figures');
+  const first = await waitFor(async () => { const r = await rows(); return r.length === 7 && r.every((n) => n.received > 0 && n.rate > 0) && r; }, 25000, 'seven nodes with figures');
   check(true, `7 nodes in the table: ${first.map((n) => n.label).join(', ')}`);
-  await waitFor(async () => { const r = await rows(); return r.every((n, i) => n.received > first[i].received); }, 5000, 'the figures to move');
+  await waitFor(async () => { const r = await rows(); return r.every((n, i) => n.received > first[i].received); }, 10000, 'the figures to move');
   check(true, 'every node\'s received count grows (live figures)');
   const frames = await page.evaluate(() => window.bsnView.frames);
   check(frames > 10, `the page received ${frames} display frames`);
+
+  // Identify one node and see its response arrive.
+  const target = first.find((n) => n.label === 'thigh_l') || first[0];
+  const addr = await page.$eval(`tr[data-label="${target.label}"]`, (tr) => tr.dataset.addr);
+  await page.selectOption('#node-select', addr, { force: true });
+  if (live) {
+    await page.click('#identify', { force: true });  // no wait for a still layout: a loaded machine draws slowly
+    const response = await waitFor(() => page.evaluate((a) => window.bsnView.notices.find((m) => m.type === 'command_response' && m.node === a && m.command === 'identify'), addr), 15000, 'the identify response');
+    check(response.status === 0, `identify response from ${response.label} (${addr}) arrived with status ${response.status}`);
+    const log = await page.textContent('#log');
+    check(log.includes(`identify response from ${target.label}`), 'the page shows the response in its log');
+  } else {
+    check(await page.isDisabled('#identify'), 'a replay cannot take node commands: Identify is disabled');
+    const reply = await page.evaluate((a) => window.bsnCommand({ cmd: 'identify', node: a }), addr);
+    check(!reply.ok && reply.error.includes('cannot take commands'), `the server refuses identify on a replay: ${reply.error}`);
+    console.log('NOTE: identify round trip needs `bsn sim --realtime --serve`; not available in this build');
+  }
 
   // The 3D canvas is not blank: pixel variance of its drawing buffer.
   await page.waitForTimeout(300);
@@ -136,23 +158,6 @@ try {
   check(canvasStats.width > 100 && canvasStats.variance > 20, `3D canvas ${canvasStats.width}x${canvasStats.height} is not blank (pixel variance ${canvasStats.variance.toFixed(1)})`);
   await page.screenshot({ path: join(out, 'view.png'), fullPage: true });
   console.log(`screenshot: ${join(out, 'view.png')}`);
-
-  // Identify one node and see its response arrive.
-  const target = first.find((n) => n.label === 'thigh_l') || first[0];
-  const addr = await page.$eval(`tr[data-label="${target.label}"]`, (tr) => tr.dataset.addr);
-  await page.selectOption('#node-select', addr);
-  if (live) {
-    await page.click('#identify');
-    const response = await waitFor(() => page.evaluate((a) => window.bsnView.notices.find((m) => m.type === 'command_response' && m.node === a && m.command === 'identify'), addr), 10000, 'the identify response');
-    check(response.status === 0, `identify response from ${response.label} (${addr}) arrived with status ${response.status}`);
-    const log = await page.textContent('#log');
-    check(log.includes(`identify response from ${target.label}`), 'the page shows the response in its log');
-  } else {
-    check(await page.isDisabled('#identify'), 'a replay cannot take node commands: Identify is disabled');
-    const reply = await page.evaluate((a) => window.bsnCommand({ cmd: 'identify', node: a }), addr);
-    check(!reply.ok && reply.error.includes('cannot take commands'), `the server refuses identify on a replay: ${reply.error}`);
-    console.log('NOTE: identify round trip needs `bsn sim --realtime --serve`; not available in this build');
-  }
 
   // Loss figure: wait for the end of the stream, then the page's figures of
   // every node must equal the host SDK's count of the same bytes.

@@ -16,7 +16,9 @@ const state = {
   stats: null,
   notices: [],
   replies: [],
-  rendered: 0,
+  rendered: 0,     // scene renders (one per animation frame with new data)
+  renderFps: 0,    // renders per second
+  dirty: true,
 };
 window.bsnView = state;
 
@@ -61,6 +63,7 @@ function onFrame(frame) {
     plots.joints.push(t, JOINTS.map(([p, d]) => (bySegment[p] && bySegment[d] ? flexionDeg(bySegment[p].q, bySegment[d].q) : null)));
   }
   scene.update(frame.nodes);
+  state.dirty = true;
   refreshNodeSelect();
 }
 
@@ -144,19 +147,32 @@ $('pause').onclick = () => command({ cmd: state.stats && state.stats.replay && s
 $('seek').onchange = () => command({ cmd: 'seek', seconds: Number($('seek').value) });
 $('node-select').onchange = () => plots.euler.clear();
 
-// Rendering at the browser's pace; the frame rate is counted over each second.
+// Rendering at the browser's pace, only when a display frame brought new
+// data (a 30 Hz stream needs no 60 Hz redraw of the same pose). fps counts
+// animation frames, renderFps the renders, both over each second.
 let countStart = performance.now();
 let counted = 0;
+let renderedAtStart = 0;
 function animate(now) {
-  scene.render();
-  plots.draw();
-  state.rendered += 1;
+  if (state.dirty) {
+    const t0 = performance.now();
+    scene.render();
+    const t1 = performance.now();
+    plots.draw();
+    const t2 = performance.now();
+    state.sceneMs = 0.9 * (state.sceneMs || 0) + 0.1 * (t1 - t0);
+    state.plotMs = 0.9 * (state.plotMs || 0) + 0.1 * (t2 - t1);
+    state.rendered += 1;
+    state.dirty = false;
+  }
   counted += 1;
   if (now - countStart >= 1000) {
     state.fps = (counted * 1000) / (now - countStart);
-    $('fps').textContent = `${state.fps.toFixed(0)} fps`;
+    state.renderFps = ((state.rendered - renderedAtStart) * 1000) / (now - countStart);
+    $('fps').textContent = `${state.renderFps.toFixed(0)} renders/s, ${state.fps.toFixed(0)} fps`;
     countStart = now;
     counted = 0;
+    renderedAtStart = state.rendered;
   }
   requestAnimationFrame(animate);
 }

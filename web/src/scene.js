@@ -11,7 +11,7 @@ const PELVIS_HEIGHT = 1.0;
 export class SceneView {
   constructor(container) {
     this.container = container;
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(window.devicePixelRatio);
     container.appendChild(this.renderer.domElement);
     this.renderer.domElement.dataset.testid = 'scene-canvas';
@@ -36,7 +36,7 @@ export class SceneView {
     );
     this.scene.add(this.bones);
     this.resize();
-    window.addEventListener('resize', () => this.resize());
+    window.addEventListener('resize', () => { this.resize(); this.render(); });
   }
 
   resize() {
