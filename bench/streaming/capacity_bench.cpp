@@ -400,7 +400,13 @@ CapacityRunResult RunNonbeacon(const CapacityRun& aRun) {
   }
   LinkAll(medium, ids);
   scheduler.RunUntil(base.end);
-  for (auto& d : devices) result.retransmissions += d->mac.Counters().txRetries;
+  for (auto& d : devices) {
+    const MacCounters& counters = d->mac.Counters();
+    result.retransmissions += counters.txRetries;
+    result.noAck += counters.txNoAck;
+    result.channelAccessFailures += counters.txChannelAccessFailures;
+    result.queueOverflows += counters.txQueueOverflows;
+  }
   base.Finish(result);
   return result;
 }

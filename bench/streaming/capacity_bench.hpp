@@ -55,6 +55,10 @@ struct CapacityRunResult {
   double channelUtilisation = 0;  // frames on air / time, window only
   uint64_t retransmissions = 0;
   uint64_t duplicates = 0;
+  // nonbeacon: MSDUs the MAC gave up on, by cause.
+  uint64_t noAck = 0;
+  uint64_t channelAccessFailures = 0;
+  uint64_t queueOverflows = 0;
 };
 
 CapacityRunResult RunCapacity(const CapacityRun& aRun);

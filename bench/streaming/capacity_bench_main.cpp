@@ -59,7 +59,8 @@ int main(int aArgc, char** aArgv) {
               << one.frameErrorRate << (one.secured ? " secured" : "") << ": admission " << r.admission << " shortfall "
               << r.shortfallMs << " ms, samples " << r.samples << " delivered " << r.delivered << " ratio "
               << r.deliveryRatio << " p99 " << r.p99LatencyMs << " ms util " << r.channelUtilisation << " retx "
-              << r.retransmissions << " dup " << r.duplicates << (bsn::bench::MeetsTarget(r) ? " PASS" : " FAIL") << "\n";
+              << r.retransmissions << " dup " << r.duplicates << " no_ack " << r.noAck << " channel_access "
+              << r.channelAccessFailures << " queue_full " << r.queueOverflows << (bsn::bench::MeetsTarget(r) ? " PASS" : " FAIL") << "\n";
     return 0;
   }
   return bsn::bench::PrintCapacityBench(options, json, std::cout);
