@@ -46,6 +46,7 @@ void Coordinator::HandleNetworkFormed(Error aStatus) {
   const nwk::NetworkParameters network = mNlme.Parameters();
   mChannel = network.channel;
   mPanId = network.panId;
+  if (mSecurity != nullptr) mSecurity->HandleNetworkFormed(mPanId);
 
   bsn_CoordinatorEvent event = bsn_CoordinatorEvent_init_default;
   event.which_event = bsn_CoordinatorEvent_network_formed_tag;
@@ -211,8 +212,14 @@ void Coordinator::HandleFrameRejected(const mac::MacAddress& aSource, mac::Statu
   if (aStatus != mac::Status::kUnavailableKey || !aSource.IsShort() || !mFormed) return;
   const uint16_t address = aSource.shortAddress;
   if (address >= 0xfff8 || mNodes.FindByShort(address) != nullptr) return;  // 0xfff8-0xffff: broadcast (05-3474 3.6.5)
-  if (mScheduler.Now() - mLastRejoinHint < kRejoinHintInterval) return;
-  mLastRejoinHint = mScheduler.Now();
+  RejoinHint* slot = nullptr;
+  for (RejoinHint& hint : mRejoinHints) {
+    const bool recent = hint.address != 0xffff && mScheduler.Now() - hint.at < kRejoinHintInterval;
+    if (recent && hint.address == address) return;  // Told a moment ago.
+    if (!recent && slot == nullptr) slot = &hint;
+  }
+  if (slot == nullptr) return;  // Already kRejoinHintSlots addresses in this interval.
+  *slot = RejoinHint{address, mScheduler.Now()};
   nwk::NwkCommand leave;
   leave.id = nwk::NwkCommandId::kLeave;
   leave.leave.request = true;

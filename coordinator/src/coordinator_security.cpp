@@ -40,7 +40,18 @@ Error CoordinatorSecurity::CommissionNode(uint64_t aIeee, ByteView aInstallCode)
   std::memcpy(slot->linkKey, key, sizeof(key));
   std::memset(key, 0, sizeof(key));
   ++mCounters.commissioned;
+  if (mPanId != 0xffff) IgnoreError(mac::AddNetworkPeer(mSecurity, aIeee, mac::kShortAddressUseExtended, mPanId));
   return Error::kNone;
+}
+
+void CoordinatorSecurity::HandleNetworkFormed(uint16_t aPanId) {
+  mPanId = aPanId;
+  for (const Commissioned& entry : mCommissioned) {
+    // A device already in the table keeps its short address and counter.
+    if (entry.inUse && !mac::IsNetworkPeer(mSecurity, entry.ieee)) {
+      IgnoreError(mac::AddNetworkPeer(mSecurity, entry.ieee, mac::kShortAddressUseExtended, aPanId));
+    }
+  }
 }
 
 void CoordinatorSecurity::Sweep() {

@@ -577,7 +577,7 @@ TEST(SecurityAttackTest, RemovedNodeIsRevokedAndItsFramesRefused) {
   EXPECT_GE(refused, 1u);  // It tried to come back and was refused.
   // Frames under the network key from an address the coordinator does not
   // know get a leave-with-rejoin request (what brings nodes back after a
-  // coordinator restart), at most one per kRejoinHintInterval.
+  // coordinator restart), at most one per address per kRejoinHintInterval.
   const uint32_t hints = net.mCoordinator.App().Counters().rejoinHints;
   std::printf("revocation: rejoin hints %u\n", hints);
   EXPECT_GE(hints, 1u);

@@ -83,6 +83,12 @@ Error AddNetworkPeer(MacSecurity& aSecurity, ExtendedAddress aExtAddress, ShortA
   return key->AddDevice(handle, false);
 }
 
+bool IsNetworkPeer(MacSecurity& aSecurity, ExtendedAddress aExtAddress, uint8_t aKeyIndex) {
+  KeyDescriptor* key = FindNetworkKey(aSecurity, aKeyIndex);
+  const int handle = FindDeviceHandle(aSecurity.Tables(), aExtAddress);
+  return key != nullptr && handle >= 0 && FindKeyDevice(*key, static_cast<uint8_t>(handle)) != nullptr;
+}
+
 Error RevokeNetworkPeer(MacSecurity& aSecurity, ExtendedAddress aExtAddress, uint8_t aKeyIndex) {
   KeyDescriptor* key = FindNetworkKey(aSecurity, aKeyIndex);
   const int handle = FindDeviceHandle(aSecurity.Tables(), aExtAddress);

@@ -41,8 +41,10 @@ struct CoordinatorCounters {
 // A device that sends under the network key but is not in the node table
 // (this coordinator restarted and lost it) is told to leave and rejoin
 // (05-3474 3.6.1.10: leave request, rejoin bit); at most one such request
-// per this interval, so forged frames cannot make the coordinator flood.
+// per address per interval and to kRejoinHintSlots addresses per interval,
+// so forged frames cannot make the coordinator flood.
 constexpr TimeUs kRejoinHintInterval = Milliseconds(100);
+constexpr size_t kRejoinHintSlots = 8;
 
 class Coordinator final : public nwk::NlmeObserver,
                           public nwk::ApsObserver,
@@ -161,7 +163,11 @@ class Coordinator final : public nwk::NlmeObserver,
   bsn_LeaveReason mLeaveReason = bsn_LeaveReason_LEAVE_REASON_REQUESTED;  // For the next HandleChildLeft.
   CoordinatorCounters mCounters;
   Timer mStatusTimer;
-  TimeUs mLastRejoinHint = -kRejoinHintInterval;
+  struct RejoinHint {
+    uint16_t address = 0xffff;
+    TimeUs at = 0;
+  };
+  RejoinHint mRejoinHints[kRejoinHintSlots];
 
   // Host link.
   app::HostLinkFramer mFramer;

@@ -58,6 +58,12 @@ class CoordinatorSecurity {
   [[nodiscard]] Error CommissionNode(uint64_t aIeee, ByteView aInstallCode);
   bool IsCommissioned(uint64_t aIeee) const { return FindCommissioned(aIeee) != nullptr; }
 
+  // The network is up on aPanId: every commissioned device becomes a peer
+  // of the network key (by its EUI-64), so one that still holds the key
+  // from before a restart of this coordinator can send its NWK rejoin
+  // request (secured, from its extended address) and be heard.
+  void HandleNetworkFormed(uint16_t aPanId);
+
   // Step 1 (the device is admitted). kNoBufs: a security table is full
   // (the association must then be refused).
   [[nodiscard]] Error PrepareAdmission(uint64_t aIeee, uint16_t aPanId);
@@ -102,6 +108,7 @@ class CoordinatorSecurity {
   uint8_t mNetworkKey[crypto::kAesKeySize] = {};
   uint64_t mOwnIeee = 0;
   uint8_t mApsCounter = 0;
+  uint16_t mPanId = 0xffff;  // 0xffff: not formed yet.
   CoordinatorSecurityCounters mCounters;
 };
 

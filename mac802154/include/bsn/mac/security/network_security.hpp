@@ -48,6 +48,9 @@ bool HasNetworkKey(MacSecurity& aSecurity, uint8_t aKeyIndex = kNetworkKeyIndex)
 [[nodiscard]] Error AddNetworkPeer(MacSecurity& aSecurity, ExtendedAddress aExtAddress, ShortAddress aShort,
                                    PanId aPanId, uint8_t aKeyIndex = kNetworkKeyIndex);
 
+// True if aExtAddress is a (possibly revoked) peer of the network key.
+bool IsNetworkPeer(MacSecurity& aSecurity, ExtendedAddress aExtAddress, uint8_t aKeyIndex = kNetworkKeyIndex);
+
 // Revoke: frames from aExtAddress under the network key are refused from
 // now on (UNAVAILABLE_KEY, 7.5.8.2.6 blacklist). kNotFound: not a peer.
 [[nodiscard]] Error RevokeNetworkPeer(MacSecurity& aSecurity, ExtendedAddress aExtAddress,
