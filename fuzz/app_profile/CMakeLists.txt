@@ -9,7 +9,7 @@ target_link_options(host_link_deframer_fuzz PRIVATE -fsanitize=fuzzer)
 
 set(app_fuzz_messages
   OrientationBatch RawBatch CalibrationState NodeStatus NodeInfo Command CommandResponse TimeSync
-  NodeFrame CoordinatorEvent CoordinatorStatus CommandAck HostCommand)
+  NodeFrame CoordinatorEvent CoordinatorStatus CommandAck HostCommand OrientationDeltaBatch)
 foreach(message ${app_fuzz_messages})
   string(TOLOWER ${message} lower)
   set(target app_${lower}_fuzz)

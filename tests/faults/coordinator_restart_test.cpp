@@ -30,10 +30,15 @@ TimeUs RestartAndWait(FaultNetwork& aNetwork, TimeUs aTimeoutUs) {
       aTimeoutUs);
 }
 
-// Today the nodes never notice: they stay joined to a coordinator that no
-// longer knows them, and it receives nothing (with or without security).
-// Requested from the coordinator's owner (a leave-with-rejoin to a device
-// that is not a child, 05-3474 3.6.1.10). Remove DISABLED_ to check.
+// Fails today, two causes (requested from the coordinator's owner):
+// 1. the restarted coordinator forms again with an energy scan, and its own
+//    nodes' traffic makes the only allowed channel too noisy (above
+//    NlmeConfig::maxEdEnergy): it never forms. A restart should restore the
+//    saved network (Nlme::RestoreNetwork) instead of forming anew.
+// 2. with the formation forced (maxEdEnergy 255) it comes back on its PAN,
+//    rejects the nodes' frames (unknown device) and sends rejoin hints
+//    (leave with rejoin, 26 in 5 s), but the nodes stay joined.
+// Remove DISABLED_ to check.
 TEST(CoordinatorRestartTest, DISABLED_AllNodesBackWithinFiveSeconds) {
   FaultNetworkConfig config;
   config.nodes = 4;

@@ -29,20 +29,6 @@ size_t FaultNetwork::ByteSink::Write(ByteView aBytes) {
   return aBytes.size;
 }
 
-Error FaultNetwork::Flash::Read(uint16_t aKey, MutableByteView aOut, size_t& aLength) {
-  const auto it = records.find(aKey);
-  if (it == records.end()) return Error::kNotFound;
-  if (it->second.size() > aOut.size) return Error::kNoBufs;
-  std::copy(it->second.begin(), it->second.end(), aOut.data);
-  aLength = it->second.size();
-  return Error::kNone;
-}
-
-Error FaultNetwork::Flash::Write(uint16_t aKey, ByteView aData) {
-  records[aKey].assign(aData.data, aData.data + aData.size);
-  return Error::kNone;
-}
-
 FaultNetwork::FaultNetwork(const FaultNetworkConfig& aConfig)
     : mConfig(aConfig),
       mScheduler(aConfig.seed),
@@ -104,14 +90,17 @@ void FaultNetwork::CoordinatorOff() {
 
 void FaultNetwork::CoordinatorOn() {
   mCoordinatorRadio = std::make_unique<phy::SimRadio>(mMedium, phy::Position{0.0, 0.0, 0.0});
-  const uint32_t boot = mCoordinatorBoots++;
+  // The same random streams at every boot: the PAN ID it picks and the
+  // rest of its network parameters come out as in its first life, as if
+  // kept in flash (a coordinator that came back on another PAN would lose
+  // its nodes until they scan for it).
   coordinator::CoordinatorDeviceSecurity security;
   security.hasNetworkKey = true;
   std::copy(std::begin(mNetworkKey), std::end(mNetworkKey), security.networkKey);
   security.frameCounterStore = &mFlash;
   security.enabled = mConfig.secure;
   mCoordinator = std::make_unique<coordinator::CoordinatorDevice>(
-      mScheduler, *mCoordinatorRadio, mScheduler.CreateRng(1 + 10 * boot), mScheduler.CreateRng(2 + 10 * boot),
+      mScheduler, *mCoordinatorRadio, mScheduler.CreateRng(1), mScheduler.CreateRng(2),
       kCoordinatorIeee, mSink, security);
   for (size_t i = 0; mConfig.secure && i < mNodes.size(); ++i) {
     uint8_t code[coordinator::kInstallCodeLength];

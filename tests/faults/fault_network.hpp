@@ -8,14 +8,12 @@
 #pragma once
 
 #include <cstdint>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "bsn/coordinator/coordinator_device.hpp"
 #include "bsn/host/decoder.hpp"
-#include "bsn/mac/security/frame_counter.hpp"
 #include "bsn/phy/medium.hpp"
 #include "bsn/phy/sim_radio.hpp"
 #include "bsn/sim/node_device.hpp"
@@ -104,13 +102,6 @@ class FaultNetwork {
     std::vector<uint8_t> pending;
     size_t Write(ByteView aBytes) override;
   };
-  // The coordinator's flash: what survives its power cycle (the outgoing
-  // frame counter limit; the network key is kept in mNetworkKey).
-  struct Flash final : mac::NonVolatileStore {
-    Error Read(uint16_t aKey, MutableByteView aOut, size_t& aLength) override;
-    Error Write(uint16_t aKey, ByteView aData) override;
-    std::map<uint16_t, std::vector<uint8_t>> records;
-  };
   struct AtRest final : node::TruthProvider {
     node::TruthState GetTruth(TimeUs) const override { return {}; }
   };
@@ -125,14 +116,13 @@ class FaultNetwork {
   std::unique_ptr<phy::SimRadio> mCoordinatorRadio;  // rebuilt with the device: a restart is a power cycle
   ByteSink mSink;
   std::unique_ptr<coordinator::CoordinatorDevice> mCoordinator;
-  uint32_t mCoordinatorBoots = 0;
-  Flash mFlash;
+  sim::SimFlash mFlash;  // the coordinator's flash: its outgoing frame counter survives a power cycle
   uint8_t mNetworkKey[crypto::kAesKeySize] = {};
   AtRest mTruth;
   std::vector<phy::Position> mPositions;
   std::vector<std::unique_ptr<sim::NodeDevice>> mNodes;
   std::vector<uint32_t> mNodeBoots;
-  std::vector<Flash> mNodeFlash;     // each node's outgoing frame counter, kept across its reboots
+  std::vector<sim::SimFlash> mNodeFlash;     // each node's outgoing frame counter, kept across its reboots
   std::vector<uint16_t> mLastShort;  // the node's short address when last seen joined
   std::unique_ptr<host::HostLinkDecoder> mDecoder;
   std::vector<std::vector<HostSample>> mSamples;

@@ -56,11 +56,10 @@ TEST(NodeRebootTest, RejoinsWithinTwoSecondsWhileTheOthersKeepStreaming) {
   EXPECT_EQ(network.UnattributedSamples(), 0u);
 }
 
-// Needs the host SDK to start a node's sequence anew when it reboots (its
-// sample index restarts at 0): requested from the host SDK's owner. Today
-// the decoder drops the second life's first samples as duplicates of the
-// first life's. Remove DISABLED_ to check.
-TEST(NodeRebootTest, DISABLED_HostMarksExactlyTheMissingSamplesAcrossTheReboot) {
+// The node's sample index restarts at 0 after the reboot: the host must
+// start a new sequence for it (counter back, sample time forward) rather
+// than drop the second life's samples as duplicates of the first life's.
+TEST(NodeRebootTest, HostMarksExactlyTheMissingSamplesAcrossTheReboot) {
   FaultNetworkConfig config;
   config.nodes = 3;
   FaultNetwork network(config);
