@@ -41,6 +41,7 @@ target_link_libraries(bsn PRIVATE bsn_host)  # monitor, record, replay, export, 
 target_link_libraries(bsn PRIVATE bsn_node_bench)  # fusion, calib, bench (bench/node/)
 target_link_libraries(bsn PRIVATE bsn_streaming_bench)  # bench sync (bench/streaming/)
 target_link_libraries(bsn PRIVATE bsn_soak_bench)  # bench soak (bench/soak/)
+target_link_libraries(bsn PRIVATE bsn_sim_bench)  # bench sim (bench/sim/)
 target_link_libraries(bsn PRIVATE bsn_multichannel_bench)  # bench multichannel (bench/host_sdk/)
 target_link_libraries(bsn PRIVATE bsn_sim)  # sim, rangetest
 target_link_libraries(bsn PRIVATE bsn_sim_body)  # sim lower-body-7

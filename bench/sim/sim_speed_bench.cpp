@@ -1,50 +1,84 @@
-// bench_sim_speed: how fast the simulator runs the star preset (plain MAC,
-// 20-octet payload + ACK, 5 m circle) at 100 frames/s per node: simulated
-// node-seconds per wall-clock second for 1, 8 and 24 nodes, with the
-// delivery ratio of each run. One process, one thread, virtual time.
-//
-//   bench_sim_speed [--seconds S] [--seed N]
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <string>
+#include "sim_speed_bench.hpp"
 
+#include <cstdio>
+
+#include "bsn/sim/body/body_scenario.hpp"
+#include "bsn/sim/body_network.hpp"
 #include "bsn/sim/scenario.hpp"
 #include "bsn/sim/star_network.hpp"
 
-int main(int argc, char** argv) {
-  double seconds = 20.0;
-  unsigned long long seed = 1;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--seconds") == 0 && i + 1 < argc) {
-      seconds = std::atof(argv[++i]);
-    } else if (std::strcmp(argv[i], "--seed") == 0 && i + 1 < argc) {
-      seed = std::strtoull(argv[++i], nullptr, 10);
-    } else {
-      std::fprintf(stderr, "usage: %s [--seconds S] [--seed N]\n", argv[0]);
-      return 2;
-    }
-  }
-  if (!(seconds > 0)) {
-    std::fprintf(stderr, "bench_sim_speed: --seconds must be positive\n");
-    return 2;
-  }
-  std::printf("bsn sim star preset, 100 frames/s per node, 20-octet payload + ACK, %.0f s simulated, seed %llu\n\n",
-              seconds, seed);
-  std::printf("| nodes | frames sent | delivery | air frames | wall s | node-s / wall s | x real time |\n");
-  std::printf("|-------|-------------|----------|------------|--------|-----------------|-------------|\n");
+namespace bsn::bench {
+
+std::vector<SimSpeedRow> RunSimSpeedBench(const SimSpeedOptions& aOptions) {
+  std::vector<SimSpeedRow> rows;
+  const std::string seed = "seed=" + std::to_string(aOptions.seed);
   for (int nodes : {1, 8, 24}) {
-    const bsn::sim::Scenario scenario =
-        bsn::sim::LoadScenario("star", {"nodes=" + std::to_string(nodes), "rate=100",
-                                        "duration=" + std::to_string(seconds), "seed=" + std::to_string(seed)});
-    const bsn::sim::RunSummary summary = bsn::sim::RunStar(scenario);
-    const bsn::sim::NetworkSummary& n = summary.network;
-    std::printf("| %5d | %11llu | %7.2f%% | %10llu | %6.3f | %15.0f | %11.0f |\n", nodes,
-                static_cast<unsigned long long>(n.framesSent), 100.0 * n.deliveryRatio,
-                static_cast<unsigned long long>(n.airFrames), n.wallSeconds, nodes * n.simSeconds / n.wallSeconds,
-                n.simSeconds / n.wallSeconds);
+    const sim::Scenario scenario = sim::LoadScenario(
+        "star", {"nodes=" + std::to_string(nodes), "rate=100", "duration=" + std::to_string(aOptions.starSeconds), seed});
+    const sim::RunSummary summary = sim::RunStar(scenario);
+    SimSpeedRow row;
+    row.scenario = "star";
+    row.nodes = nodes;
+    row.rateHz = 100;
+    row.sent = summary.network.framesSent;
+    row.delivery = summary.network.deliveryRatio;
+    row.simSeconds = summary.network.simSeconds;
+    row.wallSeconds = summary.network.wallSeconds;
+    rows.push_back(row);
   }
-  std::printf("\nlower-body-7 / full-body-15 with fusion and the ns-3 lr-wpan comparison: not available yet "
-              "(body scenarios need the coordinator and node application; libns3-dev is not installed).\n");
+  for (const std::string& preset : aOptions.bodyPresets) {
+    const sim::Scenario scenario =
+        sim::LoadScenario(preset, {"duration=" + std::to_string(aOptions.bodySeconds), seed});
+    const sim::BodyNetworkConfig config = sim::BodyNetworkConfigFromScenario(scenario);
+    const sim::BodyNetworkResult result = sim::RunBodyNetwork(config);
+    SimSpeedRow row;
+    row.scenario = preset;
+    row.nodes = static_cast<int>(config.nodes.size());
+    row.rateHz = config.rateHz;
+    row.sent = result.samplesExpected;
+    row.delivery = result.deliveryRatio;
+    row.simSeconds = result.simSeconds;
+    row.wallSeconds = result.wallSeconds;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+int PrintSimSpeedBench(const SimSpeedOptions& aOptions, bool aJson, std::ostream& aOut) {
+  const std::vector<SimSpeedRow> rows = RunSimSpeedBench(aOptions);
+  char line[256];
+  if (aJson) {
+    aOut << "[";
+    for (size_t i = 0; i < rows.size(); ++i) {
+      const SimSpeedRow& r = rows[i];
+      std::snprintf(line, sizeof(line),
+                    "%s{\"scenario\":\"%s\",\"nodes\":%d,\"rate_hz\":%d,\"sent\":%llu,\"delivery_ratio\":%.6f,"
+                    "\"sim_seconds\":%.3f,\"wall_seconds\":%.4f,\"node_seconds_per_wall_second\":%.1f,"
+                    "\"real_time_factor\":%.1f}",
+                    i ? "," : "", r.scenario.c_str(), r.nodes, r.rateHz, static_cast<unsigned long long>(r.sent),
+                    r.delivery, r.simSeconds, r.wallSeconds, r.NodeSecondsPerWallSecond(), r.RealTimeFactor());
+      aOut << line;
+    }
+    aOut << "]\n";
+    return 0;
+  }
+  std::snprintf(line, sizeof(line),
+                "bsn sim speed, one thread, virtual time, seed %llu: star (plain MAC, 20-octet payload + ACK, 5 m "
+                "circle) %.0f s; body presets (MAC/NWK/APS, fusion on every node, host SDK decoding) %.0f s\n\n",
+                static_cast<unsigned long long>(aOptions.seed), aOptions.starSeconds, aOptions.bodySeconds);
+  aOut << line;
+  aOut << "| scenario     | nodes | rate Hz | frames/samples | delivery | wall s | node-s / wall s | x real time |\n";
+  aOut << "|--------------|-------|---------|----------------|----------|--------|-----------------|-------------|\n";
+  for (const SimSpeedRow& r : rows) {
+    std::snprintf(line, sizeof(line), "| %-12s | %5d | %7d | %14llu | %7.2f%% | %6.3f | %15.0f | %11.0f |\n",
+                  r.scenario.c_str(), r.nodes, r.rateHz, static_cast<unsigned long long>(r.sent), 100.0 * r.delivery,
+                  r.wallSeconds, r.NodeSecondsPerWallSecond(), r.RealTimeFactor());
+    aOut << line;
+  }
+  aOut << "\nstar: frames sent/delivered at the MAC; body: samples taken by the nodes / decoded by the host SDK\n"
+          "(the last ~200 ms batch per node is still in flight when a run ends and counts as not delivered).\n"
+          "ns-3 lr-wpan comparison: not run (libns3-dev is not installed).\n";
   return 0;
 }
+
+}  // namespace bsn::bench

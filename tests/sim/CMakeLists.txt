@@ -15,3 +15,6 @@ bsn_add_test(sim_body_test SOURCES body_network_test.cpp LIBS bsn_sim_body)
 
 # Real-time serving: TCP clients, the pty, the sim: URI (at most ~2 s wall each).
 bsn_add_test(sim_serve_test SOURCES realtime_serve_test.cpp LIBS bsn_sim_serve)
+
+# The body presets end to end (a few virtual seconds each).
+bsn_add_test(sim_body_presets_test SOURCES body_presets_test.cpp LIBS bsn_sim_body)

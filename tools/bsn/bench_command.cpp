@@ -12,6 +12,7 @@
 #include "capacity_bench.hpp"
 #include "multichannel_bench.hpp"
 #include "node_benches.hpp"
+#include "sim_speed_bench.hpp"
 #include "soak_bench.hpp"
 #include "sync_bench.hpp"
 
@@ -70,6 +71,11 @@ std::vector<BenchEntry> AllBenchmarks() {
   entries.push_back({"soak", "24 nodes for 1 simulated hour into the host SDK; memory growth within its bound",
                      [](const BenchArgs& aArgs, std::ostream& aOut) {
                        return bench::PrintSoak(bench::SoakOptions{}, aArgs.json, aOut);
+                     }});
+  // bench/sim (issue 8): simulation speed, star and the body presets.
+  entries.push_back({"sim", "simulated node-seconds per wall second: star 1/8/24 nodes at 100 Hz, body presets with fusion",
+                     [](const BenchArgs& aArgs, std::ostream& aOut) {
+                       return bench::PrintSimSpeedBench(bench::SimSpeedOptions{}, aArgs.json, aOut);
                      }});
   // Other areas: add their entries here.
   return entries;

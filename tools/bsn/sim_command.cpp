@@ -1,6 +1,7 @@
 // `bsn sim`: runs a scenario (a preset or a TOML file, docs/scenarios.md)
 // in virtual time as fast as possible and prints the per-node and network
-// summary (table or --json).
+// summary (table or --json): the star/range scenarios through RunStar, the
+// body scenarios through RunBodyNetwork.
 #include <unistd.h>
 
 #include <cstdio>
@@ -11,9 +12,11 @@
 
 #include "bsn/commands.hpp"
 #include "bsn/host/recording.hpp"
+#include "bsn/sim/body/body_scenario.hpp"
 #include "bsn/sim/body_network.hpp"
 #include "bsn/sim/scenario.hpp"
 #include "bsn/sim/star_network.hpp"
+#include "bsn/sim_serve.hpp"  // simrt: --realtime/--serve/--pty
 
 namespace bsn::tools {
 
@@ -28,6 +31,7 @@ struct SimOptions {
   std::string pcap;
   bool json = false;
   bool list = false;
+  SimServeOptions serve;  // simrt: --realtime/--serve/--pty (sim_serve.cpp)
 };
 
 void PrintProgress(double aFraction) {
@@ -38,49 +42,48 @@ void PrintProgress(double aFraction) {
   if (aFraction >= 1.0) std::fprintf(stderr, "\n");
 }
 
-// lower-body-7: the whole gait network (coordinator, 7 MARG nodes, host SDK).
-void RunLowerBody7(const SimOptions& aOptions) {
-  if (!aOptions.sets.empty()) throw CommandError{2, "lower-body-7 does not take --set overrides yet"};
-  if (!aOptions.pcap.empty()) throw CommandError{2, "lower-body-7 does not write --pcap yet"};
-  sim::BodyNetworkConfig config = sim::LowerBody7Preset();
-  if (aOptions.seconds != 0.0) {
-    if (aOptions.seconds < 1.0 || aOptions.seconds > 86400.0) throw CommandError{2, "--seconds: expected 1..86400"};
-    config.seconds = aOptions.seconds;
+// A body scenario: coordinator and MARG nodes on the moving body, decoded
+// by the host SDK (RunBodyNetwork).
+void RunBody(const sim::Scenario& aScenario, const SimOptions& aOptions) {
+  sim::BodyNetworkConfig config;
+  try {
+    config = sim::BodyNetworkConfigFromScenario(aScenario);
+  } catch (const sim::ScenarioError& error) {
+    throw CommandError{2, error.what()};
   }
-  if (aOptions.seed >= 0) config.seed = static_cast<uint64_t>(aOptions.seed);
   config.recordPath = aOptions.record;
+  sim::BodyRunOptions options;
+  options.faults = aScenario.faults;
+  options.interference = aScenario.interference;
+  options.pcapPath = aOptions.pcap;
+  if (!aOptions.json && isatty(STDERR_FILENO)) options.progress = PrintProgress;
   sim::BodyNetworkResult result;
   try {
-    result = sim::RunBodyNetwork(config);
+    // simrt: a paced or served run goes through sim_serve.cpp.
+    result = aOptions.serve.Active() ? RunServedBody(config, options, aOptions.serve)
+                                     : sim::RunBodyNetwork(config, options);
   } catch (const host::RecordingError& error) {
     throw CommandError{1, error.what()};
   } catch (const std::invalid_argument& error) {
     throw CommandError{2, error.what()};
+  } catch (const std::runtime_error& error) {
+    throw CommandError{1, error.what()};
   }
   if (aOptions.json) {
     std::cout << sim::FormatBodyNetworkJson(result) << "\n";
   } else {
     std::cout << sim::FormatBodyNetworkText(result);
     if (!aOptions.record.empty()) std::cout << "recording: " << aOptions.record << "\n";
+    if (!aOptions.pcap.empty()) std::cout << "pcap: " << aOptions.pcap << "\n";
   }
 }
 
 void Run(const SimOptions& aOptions) {
   if (aOptions.list) {
-    for (const sim::PresetInfo& preset : sim::Presets()) std::printf("%-8s %s\n", preset.name, preset.description);
-    std::printf("%-8s %s\n", "lower-body-7",
-                "pelvis, thighs, shanks, feet walking: coordinator + 7 MARG nodes decoded by the host SDK");
+    for (const sim::PresetInfo& preset : sim::Presets()) std::printf("%-13s %s\n", preset.name, preset.description);
     return;
   }
   if (aOptions.scenario.empty()) throw CommandError{2, "give a SCENARIO (a preset, see --list, or a .toml file)"};
-  if (aOptions.scenario == "lower-body-7") {
-    RunLowerBody7(aOptions);
-    return;
-  }
-  if (!aOptions.record.empty()) {
-    throw CommandError{2, "--record needs a coordinator host link; the star/range scenarios are plain MAC "
-                          "(no host link), and the body scenarios are not available yet"};
-  }
   std::vector<std::string> overrides = aOptions.sets;
   if (aOptions.seconds != 0.0) overrides.push_back("duration=" + std::to_string(aOptions.seconds));
   if (aOptions.seed >= 0) overrides.push_back("seed=" + std::to_string(aOptions.seed));
@@ -89,6 +92,18 @@ void Run(const SimOptions& aOptions) {
     scenario = sim::LoadScenario(aOptions.scenario, overrides);
   } catch (const sim::ScenarioError& error) {
     throw CommandError{2, error.what()};
+  }
+  if (scenario.kind == "body") {
+    RunBody(scenario, aOptions);
+    return;
+  }
+  if (aOptions.serve.Active()) {  // simrt
+    throw CommandError{2, "--realtime, --serve and --pty need a body scenario (a coordinator host link); '" +
+                              scenario.name + "' is a plain-MAC " + scenario.kind + " scenario"};
+  }
+  if (!aOptions.record.empty()) {
+    throw CommandError{2, "--record needs a coordinator host link; the star/range scenarios are plain MAC "
+                          "(no host link): use a body scenario (lower-body-7, upper-body, full-body-15, goniometer)"};
   }
   sim::RunOptions options;
   options.pcapPath = aOptions.pcap;
@@ -123,6 +138,7 @@ void RegisterSimCommand(CLI::App& aApp) {
   command->add_option("--record", options->record, "Write a .bsnrec of the coordinator's host link");
   command->add_option("--pcap", options->pcap, "Write every frame on the air to a pcap file");
   command->add_flag("--json", options->json, "Print the summary as one JSON object");
+  AddSimServeOptions(*command, options->serve);  // simrt
   command->callback([options] { Run(*options); });
 }
 
