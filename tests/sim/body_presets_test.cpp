@@ -36,6 +36,19 @@ void ExpectAllJoinedAndDelivered(const BodyNetworkResult& aResult, size_t aNodes
   }
 }
 
+// The README's main job (`bsn sim lower-body-7`) goes through the TOML
+// preset and its motion script, not LowerBody7Preset(): the same bounds as
+// sim_body_test.
+TEST(BodyPresetsTest, LowerBody7PresetTracksTheKnee) {
+  const BodyNetworkResult result = RunPreset("lower-body-7", {});  // 30 s, seed 1: the README job
+  ExpectAllJoinedAndDelivered(result, 7);
+  EXPECT_GT(result.kneePairsLeft, 500u);
+  EXPECT_GT(result.kneePairsRight, 500u);
+  EXPECT_LE(result.kneeRmsErrorLeftDeg, 3.0);
+  EXPECT_LE(result.kneeRmsErrorRightDeg, 3.0);
+  std::printf("%s", FormatBodyNetworkText(result).c_str());
+}
+
 TEST(BodyPresetsTest, UpperBodyJoinsAndDelivers) {
   const BodyNetworkResult result = RunPreset("upper-body", {"duration=30"});
   ExpectAllJoinedAndDelivered(result, 9);
