@@ -13,6 +13,11 @@
 #include "bsn/mac/beacon/beacon_transmitter.hpp"
 #include "bsn/mac/beacon/bsn_stream_coordinator.hpp"
 #include "bsn/mac/beacon/bsn_stream_device.hpp"
+#include "bsn/mac/beacon/gts_device.hpp"
+#include "bsn/mac/beacon/gts_manager.hpp"
+#include "bsn/mac/beacon/slotted_csma_ca.hpp"
+#include "bsn/mac/frame.hpp"
+#include "bsn/stack/byte_writer.hpp"
 #include "bsn/mac/mac.hpp"
 #include "bsn/phy/medium.hpp"
 #include "bsn/phy/sim_radio.hpp"
@@ -395,6 +400,14 @@ CapacityRunResult RunNonbeacon(const CapacityRun& aRun) {
     IgnoreError(d.radio.SetChannel(kChannel));
     IgnoreError(d.mac.MlmeSet(PibAttribute::kPanId, kPan) == Status::kSuccess ? Error::kNone : Error::kFailed);
     IgnoreError(d.mac.MlmeSet(PibAttribute::kShortAddress, 0x0100 + i) == Status::kSuccess ? Error::kNone : Error::kFailed);
+    if (aRun.tunedCsma) {
+      // The PIB's own maxima (Table 86): macMaxCSMABackoffs 5, macMaxBE 8, macMaxFrameRetries 7.
+      for (const auto& [attribute, value] : {std::pair<PibAttribute, uint32_t>{PibAttribute::kMaxCsmaBackoffs, 5},
+                                             {PibAttribute::kMaxBe, 8},
+                                             {PibAttribute::kMaxFrameRetries, 7}}) {
+        IgnoreError(d.mac.MlmeSet(attribute, value) == Status::kSuccess ? Error::kNone : Error::kFailed);
+      }
+    }
     d.Arm();
     ids.push_back(d.radio.NodeId());
   }
@@ -406,6 +419,179 @@ CapacityRunResult RunNonbeacon(const CapacityRun& aRun) {
     result.noAck += counters.txNoAck;
     result.channelAccessFailures += counters.txChannelAccessFailures;
     result.queueOverflows += counters.txQueueOverflows;
+  }
+  base.Finish(result);
+  return result;
+}
+
+// ---------------------------------------------------------------- gts mode
+
+constexpr uint8_t kGtsOrder = 2;  // BO = SO = 2: 16 slots of 3.84 ms, no inactive portion
+
+struct GtsCoordinatorNode : phy::RadioObserver {
+  GtsCoordinatorNode(VirtualScheduler& aScheduler, phy::Medium& aMedium, Tally& aTally)
+      : scheduler(aScheduler),
+        radio(aMedium, phy::Position{0, 0, 0}),
+        beacons(aScheduler, radio, 0),
+        manager(SuperframeTiming(kGtsOrder, kGtsOrder)),
+        tally(aTally) {
+    radio.SetObserver(this);
+    IgnoreError(radio.SetChannel(kChannel));
+    IgnoreError(radio.Receive());
+    beacons.SetBeaconContent(&manager);
+    manager.SetPermit(true);
+  }
+  void HandleTxDone(Error aStatus, TimeUs aSfdTime) override { (void)beacons.HandleTxDone(aStatus, aSfdTime); }
+  void HandleRxDone(const phy::RxFrame& aFrame) override {
+    Frame frame;
+    if (ParseFrame(ByteView(aFrame.psdu, aFrame.length), frame) != Error::kNone || !frame.src.IsShort()) return;
+    if (frame.IsData()) {
+      manager.NoteUsed(frame.src.shortAddress, false);
+      tally.Deliver(frame.payload, scheduler.Now());
+    } else if (frame.IsCommand() && frame.command.id == CommandId::kGtsRequest) {
+      (void)manager.HandleRequest(frame.src.shortAddress, frame.command.gts);
+    }
+  }
+  void HandleCcaDone(bool) override {}
+  void HandleEnergyDetectDone(int8_t) override {}
+
+  VirtualScheduler& scheduler;
+  phy::SimRadio radio;
+  BeaconTransmitter beacons;
+  GtsManager manager;
+  Tally& tally;
+};
+
+struct GtsDeviceNode : phy::RadioObserver, BeaconTrackerObserver, SlottedCsmaObserver, GtsDeviceObserver {
+  GtsDeviceNode(VirtualScheduler& aScheduler, phy::Medium& aMedium, const phy::Position& aPosition, uint32_t aIndex,
+                const SampleClock& aClock, const CapacityRun& aRun, uint8_t aSlots, uint32_t aMaxPerBatch)
+      : radio(aMedium, aPosition),
+        tracker(aScheduler, *this),
+        csma(aScheduler, radio, aScheduler.CreateRng(3000 + aIndex), *this),
+        gts(aScheduler, radio, *this),
+        closeTimer(aScheduler, &Timer::Member<GtsDeviceNode, &GtsDeviceNode::HandleCloseTimer>, this),
+        index(aIndex),
+        clock(aClock),
+        run(aRun),
+        slots(aSlots),
+        maxPerBatch(aMaxPerBatch) {
+    radio.SetObserver(this);
+    IgnoreError(radio.SetChannel(kChannel));
+    IgnoreError(radio.Receive());
+  }
+  void HandleTxDone(Error aStatus, TimeUs aSfdTime) override {
+    csma.HandleTxDone(aStatus, aSfdTime);
+    gts.HandleTxDone(aStatus, aSfdTime);
+  }
+  void HandleRxDone(const phy::RxFrame& aFrame) override { (void)tracker.HandleRxFrame(aFrame); }
+  void HandleCcaDone(bool aClear) override { csma.HandleCcaDone(aClear); }
+  void HandleEnergyDetectDone(int8_t) override {}
+  void HandleBeaconNotify(const TrackedBeacon& aBeacon) override {
+    csma.UpdateSync(tracker.Sync());
+    gts.HandleBeacon(aBeacon, tracker.Sync());
+    if (!requested && aBeacon.bsn % 8 == index % 8) {  // spread the requests over the CAPs
+      GtsCharacteristics request;
+      request.length = slots;
+      request.allocation = true;
+      requested = gts.Request(request, kPan, Address(), static_cast<uint8_t>(index), csma, tracker.Sync()) == Error::kNone;
+    }
+    for (uint8_t i = 0; i < aBeacon.fields.gtsCount; ++i) {
+      if (aBeacon.fields.gts[i].shortAddress == Address()) startSlot = aBeacon.fields.gts[i].startSlot;
+    }
+    // Close the batch just before the GTS (one backoff period for the queue
+    // to reach the radio), so the samples wait as little as they can.
+    if (granted && startSlot != 0) {
+      const SuperframeTiming timing(kGtsOrder, kGtsOrder);
+      closeTimer.StartAt(aBeacon.shrStart + timing.SlotStartUs(startSlot) - kUnitBackoffUs);
+    }
+  }
+  void HandleCloseTimer() { QueueBatch(closeTimer.GetScheduler().Now()); }
+  void HandleSyncLoss(Status) override { tracker.Start(kPan, 0x0000, kGtsOrder); }
+  void HandleSlottedTxDone(Status, TimeUs) override {}
+  void HandleGtsConfirm(const GtsCharacteristics&, Status aStatus) override {
+    granted = aStatus == Status::kSuccess;
+    if (!granted) requested = false;  // ask again
+  }
+  void HandleGtsDeallocated(bool) override { granted = false; requested = false; }
+  ShortAddress Address() const { return static_cast<ShortAddress>(0x0100 + index); }
+  // The samples since the last batch go out in this superframe's GTS
+  // (no ACK: the GTS pieces have no acknowledgment or retransmission yet).
+  void QueueBatch(TimeUs aNow) {
+    const uint32_t upTo = clock.CountAt(aNow);
+    if (upTo <= next) return;
+    if (upTo - next > maxPerBatch) next = upTo - maxPerBatch;  // before the GTS: not offered
+    uint8_t msdu[kBsnMaxMsdu];
+    const uint8_t length = WriteBatchMsdu(run.size, index, next, upTo - next, run.secured ? kSecurityOctets : 0, msdu,
+                                          sizeof(msdu));
+    if (length == 0) return;
+    next = upTo;
+    Frame frame;
+    frame.type = static_cast<uint8_t>(FrameType::kData);
+    frame.sequence = sequence++;
+    frame.panIdCompression = true;
+    frame.dstPanId = kPan;
+    frame.dst = MacAddress::Short(0x0000);
+    frame.srcPanId = kPan;
+    frame.src = MacAddress::Short(Address());
+    frame.payload = ByteView(msdu, length);
+    uint8_t psdu[phy::kMaxPsduLength];
+    ByteWriter writer(psdu, sizeof(psdu));
+    if (WriteFrame(frame, writer) == Error::kNone) IgnoreError(gts.Queue(psdu, static_cast<uint8_t>(writer.Length())));
+  }
+
+  phy::SimRadio radio;
+  BeaconTracker tracker;
+  SlottedCsmaTransmitter csma;
+  GtsDevice gts;
+  Timer closeTimer;
+  uint32_t index;
+  SampleClock clock;
+  CapacityRun run;
+  uint8_t slots;
+  uint8_t startSlot = 0;
+  uint32_t maxPerBatch;
+  bool requested = false;
+  bool granted = false;
+  uint32_t next = 0;
+  uint8_t sequence = 0;
+};
+
+CapacityRunResult RunGts(const CapacityRun& aRun) {
+  CapacityRunResult result;
+  RunBase base(aRun);
+  const SuperframeTiming timing(kGtsOrder, kGtsOrder);
+  // Slots for one interval's batch: frame (11-octet MHR + FCS with a
+  // destination) + LIFS must end inside the GTS.
+  const uint32_t samples = static_cast<uint32_t>((static_cast<uint64_t>(aRun.rateHz) * timing.BeaconIntervalUs() + kUsPerSecond - 1) / kUsPerSecond);
+  const uint32_t mpdu = BatchOctets(aRun.size, samples) + (aRun.secured ? kSecurityOctets : 0) + 11;
+  const TimeUs need = static_cast<TimeUs>(6 + mpdu) * 32 + 640;
+  const uint8_t slots = static_cast<uint8_t>((need + timing.SlotDurationUs() - 1) / timing.SlotDurationUs());
+  GtsCoordinatorNode coordinator(base.scheduler, base.medium, base.tally);
+  std::vector<uint32_t> ids{coordinator.radio.NodeId()};
+  std::vector<std::unique_ptr<GtsDeviceNode>> devices;
+  for (uint32_t i = 0; i < aRun.nodes; ++i) {
+    devices.push_back(std::make_unique<GtsDeviceNode>(base.scheduler, base.medium, BodyPosition(i, aRun.nodes), i,
+                                                      base.tally.clocks[i], aRun, slots, samples));
+    devices.back()->tracker.Start(kPan, 0x0000, kGtsOrder);
+    ids.push_back(devices.back()->radio.NodeId());
+  }
+  LinkAll(base.medium, ids);
+  BeaconStartParams params;
+  params.panId = kPan;
+  params.beaconOrder = kGtsOrder;
+  params.superframeOrder = kGtsOrder;
+  params.firstBeaconTime = 10 * TimeUs{1000};
+  if (coordinator.beacons.Start(params) != Error::kNone) {
+    result.admitted = false;
+    return result;
+  }
+  base.scheduler.RunUntil(base.end);
+  result.admission = "granted";
+  for (auto& device : devices) {
+    if (!device->granted) {
+      result.admitted = false;
+      result.admission = "gts_denied";
+    }
   }
   base.Finish(result);
   return result;
@@ -437,13 +623,19 @@ BatchSizeModel DeltaBatchWorstCase() {
 const char* StreamMacModeName(StreamMacMode aMode) {
   switch (aMode) {
     case StreamMacMode::kNonbeacon: return "nonbeacon";
+    case StreamMacMode::kGts: return "gts";
     case StreamMacMode::kBsn: return "bsn";
   }
   return "unknown";
 }
 
 CapacityRunResult RunCapacity(const CapacityRun& aRun) {
-  return aRun.mode == StreamMacMode::kBsn ? RunBsn(aRun) : RunNonbeacon(aRun);
+  switch (aRun.mode) {
+    case StreamMacMode::kBsn: return RunBsn(aRun);
+    case StreamMacMode::kGts: return RunGts(aRun);
+    case StreamMacMode::kNonbeacon: break;
+  }
+  return RunNonbeacon(aRun);
 }
 
 bool MeetsTarget(const CapacityRunResult& aResult) {
@@ -456,7 +648,7 @@ namespace {
 CapacityPoint Bisect(const CapacityRun& aRun, uint32_t aUpper) {
   CapacityRun run = aRun;
   CapacityPoint point{run.mode,        run.rateHz, run.frameErrorRate, run.secured, 0, CapacityRunResult{}, 0,
-                      run.beaconOrder, run.standardIfs};
+                      run.beaconOrder, run.standardIfs, run.tunedCsma};
   uint32_t upper = aUpper;
   if (run.mode == StreamMacMode::kBsn) upper = std::min(upper, BsnAdmissionLimit(run));
   // Invariant: lo passes (0 trivially), hi fails. The top goes first: the
@@ -474,6 +666,7 @@ CapacityPoint Bisect(const CapacityRun& aRun, uint32_t aUpper) {
       point.atMax = result;
     } else {
       hi = probe;
+      if (point.maxNodes == 0 && probe == 1) point.atMax = result;  // what one node gets
     }
     probe = lo + (hi - lo) / 2;
   }
@@ -519,12 +712,14 @@ void PrintAssumptions(const CapacityBenchOptions& aOptions, std::ostream& aOut) 
                 "#   per frame (aux header with key id mode 1 + MIC-32); %.0f s warm-up, samples acquired in the next\n"
                 "#   %.0f s counted, 1 s drain; target >= 99.9 %% delivered once and p99 latency (acquisition to the\n"
                 "#   coordinator MAC, undelivered = infinite) <= 100 ms; bisection on the node count.\n"
-                "#   nonbeacon: bsn::mac::Mac unslotted CSMA-CA, ACK + 3 retries, default PIB, <= 50 ms of samples per frame.\n"
+                "#   nonbeacon: bsn::mac::Mac unslotted CSMA-CA with ACK, <= 50 ms of samples per frame; default PIB (4 backoffs,\n"
+                "#   BE 3-5, 3 retries) or tuned (the PIB maxima: 5 backoffs, BE 3-8, 7 retries).\n"
                 "#   bsn: BO 1 (30.72 ms) or 2 (61.44 ms), the better (column bo); SO 0, CAP to slot %u, retransmission\n"
                 "#   slots 2 (1 %% frame error) or 4 (5 %%), guard %lld us + slot gap (LIFS 640 us, the standard IFS, or\n"
                 "#   aTurnaroundTime 192 us: a receiver that empties its buffer in time) per slot, one data slot per node per BI,\n"
                 "#   group ACK in the next beacon, ring of %u batches; node count capped by admission control.\n"
-                "#   gts (standard GTS, <= 7 nodes) is not in this bench (see docs/streaming.md).\n",
+                "#   gts: BO = SO = 2, one transmit GTS per node by GTS request (<= 7), the interval's batch in it, no ACK\n"
+                "#   (the GTS pieces have none yet). max_nodes 0: the figures are those of the 1-node run.\n",
                 static_cast<unsigned long long>(aOptions.seed), size.headerOctets, size.firstOctets, size.deltaOctets,
                 size.name, kBsnSecurityOverhead, 2.0, aOptions.seconds, config.finalCapSlot,
                 static_cast<long long>(config.guardUs), kBsnRingDepth);
@@ -542,14 +737,21 @@ int PrintCapacityBench(const CapacityBenchOptions& aOptions, bool aJson, std::os
   std::vector<bool> securedModes{false};
   if (aOptions.secured) securedModes.push_back(true);
   for (const StreamMacMode mode : aOptions.modes) {
-    std::vector<bool> gaps{true};
-    if (mode == StreamMacMode::kBsn && aOptions.turnaroundGap) gaps.push_back(false);
-    for (const bool standardIfs : gaps) {
-      base.standardIfs = standardIfs;
+    // Variants: bsn with LIFS or the turnaround gap, nonbeacon with the
+    // default or the maximum CSMA-CA backoffs and retries.
+    std::vector<bool> variants{true};
+    if ((mode == StreamMacMode::kBsn && aOptions.turnaroundGap) ||
+        (mode == StreamMacMode::kNonbeacon && aOptions.tunedCsma)) {
+      variants.push_back(false);
+    }
+    for (const bool standard : variants) {
+      base.standardIfs = mode != StreamMacMode::kBsn || standard;
+      base.tunedCsma = mode == StreamMacMode::kNonbeacon && !standard;
       for (const bool secured : securedModes) {
         for (const double fer : aOptions.frameErrorRates) {
           for (const uint32_t rate : aOptions.rates) {
-            points.push_back(FindCapacity(mode, rate, fer, secured, base, mode == StreamMacMode::kBsn ? 64 : 48));
+            const uint32_t upper = mode == StreamMacMode::kBsn ? 64 : mode == StreamMacMode::kGts ? kMaxGtsDescriptors : 48;
+          points.push_back(FindCapacity(mode, rate, fer, secured, base, upper));
           }
         }
       }
@@ -563,11 +765,12 @@ int PrintCapacityBench(const CapacityBenchOptions& aOptions, bool aJson, std::os
       std::snprintf(line, sizeof(line),
                     "%s\n  {\"mac_mode\": \"%s\", \"rate_hz\": %u, \"frame_error_rate\": %.3f, \"secured\": %s, "
                     "\"max_nodes\": %u, \"delivery_ratio\": %.5f, \"p99_latency_ms\": %.2f, \"channel_utilisation\": %.4f, "
-                    "\"beacon_order\": %d, \"slot_gap\": \"%s\", \"virtual_seconds\": %.1f, \"runs\": %u}",
+                    "\"beacon_order\": %d, \"slot_gap\": \"%s\", \"csma\": \"%s\", \"virtual_seconds\": %.1f, \"runs\": %u}",
                     i == 0 ? "" : ",", StreamMacModeName(p.mode), p.rateHz, p.frameErrorRate, p.secured ? "true" : "false",
                     p.maxNodes, p.atMax.deliveryRatio, std::isfinite(p.atMax.p99LatencyMs) ? p.atMax.p99LatencyMs : -1.0,
                     p.atMax.channelUtilisation, p.mode == StreamMacMode::kBsn ? p.beaconOrder : 15,
-                    p.mode != StreamMacMode::kBsn ? "-" : p.standardIfs ? "lifs" : "turnaround", aOptions.seconds, p.runs);
+                    p.mode != StreamMacMode::kBsn ? "-" : p.standardIfs ? "lifs" : "turnaround",
+                    p.mode != StreamMacMode::kNonbeacon ? "-" : p.tunedCsma ? "tuned" : "default", aOptions.seconds, p.runs);
       aOut << line;
     }
     aOut << "\n]\n";
@@ -575,12 +778,15 @@ int PrintCapacityBench(const CapacityBenchOptions& aOptions, bool aJson, std::os
   }
   aOut << "Streaming capacity on one channel (issue 9)\n";
   PrintAssumptions(aOptions, aOut);
-  aOut << "\n| mac_mode | bo | slot gap | secured | rate Hz | frame error | max nodes | delivery | p99 latency ms | channel util | retransmissions | runs |\n"
+  aOut << "\n| mac_mode | bo | variant | secured | rate Hz | frame error | max nodes | delivery | p99 latency ms | channel util | retransmissions | runs |\n"
           "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const CapacityPoint& p : points) {
     std::snprintf(line, sizeof(line), "| %s | %s | %s | %s | %u | %.0f %% | %u | %.3f %% | %.1f | %.1f %% | %llu | %u |\n",
                   StreamMacModeName(p.mode), p.mode == StreamMacMode::kBsn ? std::to_string(p.beaconOrder).c_str() : "-",
-                  p.mode != StreamMacMode::kBsn ? "-" : p.standardIfs ? "LIFS" : "turnaround", p.secured ? "yes" : "no", p.rateHz, p.frameErrorRate * 100.0, p.maxNodes,
+                  p.mode == StreamMacMode::kNonbeacon ? (p.tunedCsma ? "tuned CSMA" : "default CSMA")
+                  : p.mode == StreamMacMode::kBsn     ? (p.standardIfs ? "LIFS" : "turnaround")
+                                                      : "-",
+                  p.secured ? "yes" : "no", p.rateHz, p.frameErrorRate * 100.0, p.maxNodes,
                   p.atMax.deliveryRatio * 100.0, p.atMax.p99LatencyMs, p.atMax.channelUtilisation * 100.0,
                   static_cast<unsigned long long>(p.atMax.retransmissions), p.runs);
     aOut << line;

@@ -12,7 +12,7 @@
 
 namespace bsn::bench {
 
-enum class StreamMacMode : uint8_t { kNonbeacon, kBsn };
+enum class StreamMacMode : uint8_t { kNonbeacon, kGts, kBsn };
 const char* StreamMacModeName(StreamMacMode aMode);
 
 // Octets of an orientation batch of n samples: header + first + (n - 1) * delta.
@@ -41,6 +41,7 @@ struct CapacityRun {
   uint64_t seed = 1;
   uint8_t beaconOrder = 2;  // bsn
   bool standardIfs = true;  // bsn: LIFS after each slot frame (false: aTurnaroundTime)
+  bool tunedCsma = false;   // nonbeacon: macMaxCSMABackoffs 5, macMaxBE 8, macMaxFrameRetries 7
   BatchSizeModel size = DeltaBatchWorstCase();
 };
 
@@ -70,10 +71,11 @@ struct CapacityPoint {
   double frameErrorRate;
   bool secured;
   uint32_t maxNodes;
-  CapacityRunResult atMax;  // the run at maxNodes (zeros when 0)
+  CapacityRunResult atMax;  // the run at maxNodes (the 1-node run when 0)
   uint32_t runs;
   uint8_t beaconOrder;      // bsn: the better of BO 1 and BO 2
   bool standardIfs;         // bsn
+  bool tunedCsma;           // nonbeacon
 };
 
 // Bisection on the node count in [1, aUpper]; runs at the same seed.
@@ -84,9 +86,10 @@ CapacityPoint FindCapacity(StreamMacMode aMode, uint32_t aRateHz, double aFrameE
 struct CapacityBenchOptions {
   std::vector<uint32_t> rates{25, 50, 60, 100, 200};
   std::vector<double> frameErrorRates{0.01, 0.05};
-  std::vector<StreamMacMode> modes{StreamMacMode::kNonbeacon, StreamMacMode::kBsn};
+  std::vector<StreamMacMode> modes{StreamMacMode::kNonbeacon, StreamMacMode::kGts, StreamMacMode::kBsn};
   bool secured = true;    // also report secured (bsn and nonbeacon)
   bool turnaroundGap = true;  // also report bsn with aTurnaroundTime between slots
+  bool tunedCsma = true;      // also report nonbeacon with the PIB's maximum backoffs and retries
   double seconds = 6.0;
   uint64_t seed = 1;
   BatchSizeModel size = DeltaBatchWorstCase();

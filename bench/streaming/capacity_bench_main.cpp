@@ -35,6 +35,8 @@ int main(int aArgc, char** aArgv) {
     } else if (arg == "--compact") {
       options.size = bsn::bench::CompactModel();
       one.size = options.size;
+    } else if (arg == "--tuned-csma") {
+      one.tunedCsma = true;
     } else if (arg == "--turnaround-gap") {
       one.standardIfs = false;
     } else if (arg == "--bo" && hasValue) {
@@ -43,7 +45,9 @@ int main(int aArgc, char** aArgv) {
       one.secured = true;
     } else if (arg == "--mode" && hasValue) {
       const std::string mode = aArgv[++i];
-      one.mode = mode == "nonbeacon" ? bsn::bench::StreamMacMode::kNonbeacon : bsn::bench::StreamMacMode::kBsn;
+      one.mode = mode == "nonbeacon" ? bsn::bench::StreamMacMode::kNonbeacon
+                 : mode == "gts"     ? bsn::bench::StreamMacMode::kGts
+                                     : bsn::bench::StreamMacMode::kBsn;
     } else {
       std::cerr << "usage: bench_streaming_capacity [--json] [--seconds S] [--seed N] [--compact] [--mode M --rate HZ --fer P --nodes N [--bo 1|2] [--turnaround-gap] [--secured]]\n";
       return 2;
