@@ -51,6 +51,20 @@ TEST(CapacitySmoke, NonbeaconPointRunsThroughTheMac) {
   EXPECT_LE(result.p99LatencyMs, 100.0);
 }
 
+TEST(CapacitySmoke, StandardGtsCarriesItsNodesButNotThroughFrameErrors) {
+  CapacityRun run = Point(3);
+  run.mode = StreamMacMode::kGts;
+  run.frameErrorRate = 0.0;
+  const CapacityRunResult clean = RunCapacity(run);
+  EXPECT_TRUE(clean.admitted) << clean.admission;  // three GTSs granted over the air
+  EXPECT_DOUBLE_EQ(clean.deliveryRatio, 1.0);
+  EXPECT_LE(clean.p99LatencyMs, 100.0);
+  run.frameErrorRate = 0.05;
+  const CapacityRunResult lossy = RunCapacity(run);
+  EXPECT_LT(lossy.deliveryRatio, 0.99);  // no ACK in the GTS: a lost frame is a lost batch
+  EXPECT_FALSE(MeetsTarget(lossy));
+}
+
 TEST(CapacitySmoke, DeltaBatchWorstCaseModelMatchesTheProfile) {
   const BatchSizeModel model = DeltaBatchWorstCase();
   // bsn::app::CalculateDeltaBatchMaxSize(n) = 20 + 1 + varint(6 n) + 6 n.
