@@ -108,7 +108,9 @@ TEST(BsnStreamAir, RetransmittedBatchIsDeliveredOnceAndInOrder) {
   EXPECT_TRUE(star.coordinator->lost.empty());
   // Batch 6 was handed up right after 5, not before.
   for (size_t i = 0; i + 1 < node0.size(); ++i) {
-    if (node0[i].sequence == 5) EXPECT_EQ(node0[i + 1].time, node0[i].time);
+    if (node0[i].sequence == 5) {
+      EXPECT_EQ(node0[i + 1].time, node0[i].time);
+    }
   }
   for (uint8_t stream = 1; stream < 4; ++stream) ExpectContiguous(star.coordinator->Of(stream), 25);
 }
