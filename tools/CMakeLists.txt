@@ -47,3 +47,4 @@ target_link_libraries(bsn PRIVATE bsn_sim)  # sim, rangetest
 target_link_libraries(bsn PRIVATE bsn_sim_body)  # sim lower-body-7
 target_link_libraries(bsn PRIVATE bsn_sim_serve)  # sim --realtime --serve/--pty, sim: URIs
 target_link_libraries(bsn PRIVATE bsn_view)  # view (host_sdk/view/)
+target_link_libraries(bsn PRIVATE bsn_view_bench)  # bench view-server, view-page (bench/view/)

@@ -2,6 +2,7 @@
 // tables. A registry, so each area adds its own: append an entry to
 // kBenchmarks (or a block in AllBenchmarks for a table of them) with a run
 // function that prints text or JSON to the stream and returns an exit code.
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -15,6 +16,7 @@
 #include "sim_speed_bench.hpp"
 #include "soak_bench.hpp"
 #include "sync_bench.hpp"
+#include "view_bench.hpp"
 
 namespace bsn::tools {
 
@@ -76,6 +78,17 @@ std::vector<BenchEntry> AllBenchmarks() {
   entries.push_back({"sim", "simulated node-seconds per wall second: star 1/8/24 nodes at 100 Hz, body presets with fusion",
                      [](const BenchArgs& aArgs, std::ostream& aOut) {
                        return bench::PrintSimSpeedBench(bench::SimSpeedOptions{}, aArgs.json, aOut);
+                     }});
+  // bench/view (issue 11): the live view's server and page.
+  entries.push_back({"view-server", "samples/s decoded with the view server feeding 0, 1 and 4 WebSocket clients vs decoder only",
+                     [](const BenchArgs& aArgs, std::ostream& aOut) {
+                       return bench::PrintViewServerBench(bench::ViewBenchOptions{}, aArgs.json, aOut);
+                     }});
+  entries.push_back({"view-page", "frame rate of the live-view page in headless chromium with 24 nodes",
+                     [](const BenchArgs& aArgs, std::ostream& aOut) {
+                       std::error_code error;
+                       const std::string self = std::filesystem::read_symlink("/proc/self/exe", error).string();
+                       return bench::PrintViewPageBench(self, aArgs.json, aOut);
                      }});
   // Other areas: add their entries here.
   return entries;

@@ -166,6 +166,7 @@ function animate(now) {
     state.dirty = false;
   }
   counted += 1;
+  state.rafCount = (state.rafCount || 0) + 1;
   if (now - countStart >= 1000) {
     state.fps = (counted * 1000) / (now - countStart);
     state.renderFps = ((state.rendered - renderedAtStart) * 1000) / (now - countStart);
