@@ -18,3 +18,6 @@ bsn_add_test(sim_serve_test SOURCES realtime_serve_test.cpp LIBS bsn_sim_serve)
 
 # The body presets end to end (a few virtual seconds each).
 bsn_add_test(sim_body_presets_test SOURCES body_presets_test.cpp LIBS bsn_sim_body)
+add_test(NAME sim_serve_cli_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sim_serve_cli_test.py $<TARGET_FILE:bsn>)
+set_tests_properties(sim_serve_cli_test PROPERTIES LABELS unit)

@@ -197,3 +197,60 @@ TEST(BodyNetworkFaultTest, RebootedNodeIsSilentWhileOffThenRejoins) {
 
 }  // namespace
 }  // namespace bsn::sim
+
+namespace bsn::sim {
+namespace {
+
+// --pcap for a body run: a classic pcap (magic a1b2c3d4, LINKTYPE 195) with
+// one record per frame on the air; every record's length matches its PSDU.
+TEST(BodyNetworkCaptureTest, PcapHoldsEveryFrameOnTheAir) {
+  BodyRunOptions options;
+  options.pcapPath = ::testing::TempDir() + "/body_air.pcap";
+  const BodyNetworkResult result = RunBodyNetwork(Walk(8, 3.0), options);
+  const std::string pcap = ReadFile(options.pcapPath);
+  ASSERT_GE(pcap.size(), 24u);
+  auto le32 = [&](size_t aAt) {
+    return static_cast<uint32_t>(static_cast<uint8_t>(pcap[aAt])) |
+           static_cast<uint32_t>(static_cast<uint8_t>(pcap[aAt + 1])) << 8 |
+           static_cast<uint32_t>(static_cast<uint8_t>(pcap[aAt + 2])) << 16 |
+           static_cast<uint32_t>(static_cast<uint8_t>(pcap[aAt + 3])) << 24;
+  };
+  EXPECT_EQ(le32(0), 0xa1b2c3d4u);
+  EXPECT_EQ(le32(20), 195u);
+  uint64_t records = 0;
+  size_t at = 24;
+  while (at + 16 <= pcap.size()) {
+    const uint32_t included = le32(at + 8);
+    EXPECT_EQ(included, le32(at + 12));
+    EXPECT_GE(included, 5u);    // an ACK is the shortest frame
+    EXPECT_LE(included, 127u);  // aMaxPHYPacketSize
+    at += 16 + included;
+    ++records;
+  }
+  EXPECT_EQ(at, pcap.size());  // no torn record
+  EXPECT_EQ(records, result.airFrames);
+}
+
+// A Wi-Fi source on top of the network's channel (15, 2425 MHz) at 30 %
+// duty, switched on once the nodes joined: CSMA-CA defers to its bursts
+// (clear channel assessment finds the channel busy), so the samples wait
+// longer than on the same seed without it (by about 1 ms at 0 dBm 2 m
+// away: the on-body links are 40 dB stronger).
+TEST(BodyNetworkCaptureTest, InterferenceSourceActsOnTheRun) {
+  const BodyNetworkResult quiet = RunBodyNetwork(Walk(9, 5.0));
+  BodyRunOptions options;
+  InterferenceConfig wifi;
+  wifi.centreMhz = 2425.0;
+  wifi.powerDbm = 0.0;
+  wifi.dutyCycle = 0.3;
+  wifi.position = Vec3{2.0, 0.0, 1.0};
+  wifi.start = 2.0;  // after every node joined
+  options.interference.push_back(wifi);
+  const BodyNetworkResult noisy = RunBodyNetwork(Walk(9, 5.0), options);
+  EXPECT_GT(noisy.latencyMeanMs, quiet.latencyMeanMs + 0.3)
+      << "quiet " << quiet.latencyMeanMs << " ms, noisy " << noisy.latencyMeanMs << " ms";
+  EXPECT_NE(noisy.hostLinkBytes, quiet.hostLinkBytes);
+}
+
+}  // namespace
+}  // namespace bsn::sim

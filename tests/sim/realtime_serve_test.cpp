@@ -104,7 +104,7 @@ TEST(RealtimeServeTest, TcpClientReceivesEveryNodeAndANodeCommandComesBack) {
   const BodyNetworkResult& result = run.Result();
   // Paced: 6 virtual seconds at 4x take about 1.5 s of wall time.
   EXPECT_GT(wall, 1.3);
-  EXPECT_LT(wall, 3.0);
+  EXPECT_LT(wall, 6.0);  // generous: sanitizer builds run the network slower
   std::lock_guard<std::mutex> lock(seen.mutex);
   ASSERT_EQ(seen.samples.size(), 7u);  // every node decoded at the client
   size_t total = 0;
@@ -190,7 +190,7 @@ TEST(RealtimeServeTest, PtyDeliversBytesAtTheBaudAndTakesInput) {
 TEST(RealtimeServeTest, SimUriStreamsEveryNodeAndEndsCleanly) {
   RegisterSimTransport();
   RegisterSimTransport();  // idempotent
-  auto stream = host::Stream::Open("sim:lower-body-7?realtime=0&seconds=3&seed=9");
+  auto stream = host::Stream::Open("sim:lower-body-7?realtime=0&seconds=5&seed=9");
   EXPECT_NE(stream->Describe().find("lower-body-7"), std::string::npos);
   Seen seen;
   stream->Start([&seen](const host::Event& aEvent) { seen.Add(aEvent); });
