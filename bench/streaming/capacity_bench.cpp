@@ -47,18 +47,39 @@ struct SampleClock {
   }
 };
 
-uint8_t BatchOctets(const BatchSizeModel& aSize, uint32_t aCount) {
+// Is the batch of aNode starting at sample aFirst one of the worst-case
+// bursts? A fixed hash: the same batches in every run and mode.
+bool IsBurst(const BatchSizeModel& aSize, uint32_t aNode, uint32_t aFirst) {
+  if (aSize.burstEvery == 0) return false;
+  uint32_t h = aNode * 0x9E3779B1u ^ aFirst * 0x85EBCA77u;
+  h ^= h >> 15;
+  h *= 0x2C1B3C6Du;
+  h ^= h >> 12;
+  return h % aSize.burstEvery == 0;
+}
+
+uint8_t BatchOctets(const BatchSizeModel& aSize, uint32_t aCount, bool aBurst = false) {
   const size_t linear = aSize.headerOctets + aSize.firstOctets + (aCount - 1) * aSize.deltaOctets;
   // The delta batch's length prefix grows to 2 octets from 22 samples on.
-  const size_t octets = std::strcmp(aSize.name, "compact") == 0 ? linear : std::max(linear, app::CalculateDeltaBatchMaxSize(aCount));
+  const size_t octets =
+      aSize.worstCaseFloor || aBurst ? std::max(linear, app::CalculateDeltaBatchMaxSize(aCount)) : linear;
   return static_cast<uint8_t>(octets > 255 ? 255 : octets);
+}
+
+// Most of aPending samples from aFirst that fit in aRoom octets (0: none).
+uint32_t SamplesThatFit(const BatchSizeModel& aSize, uint32_t aNode, uint32_t aFirst, uint32_t aPending,
+                        size_t aRoom) {
+  const bool burst = IsBurst(aSize, aNode, aFirst);
+  uint32_t count = aPending;
+  while (count > 0 && BatchOctets(aSize, count, burst) > aRoom) --count;
+  return count;
 }
 
 // MSDU of a batch: first index (4 octets), count, node; the rest filler to
 // the size model (the capacity depends on the size, not on the values).
 uint8_t WriteBatchMsdu(const BatchSizeModel& aSize, uint32_t aNode, uint32_t aFirst, uint32_t aCount, uint8_t aPad,
                        uint8_t* aOut, size_t aRoom) {
-  const size_t length = static_cast<size_t>(BatchOctets(aSize, aCount)) + aPad;
+  const size_t length = static_cast<size_t>(BatchOctets(aSize, aCount, IsBurst(aSize, aNode, aFirst))) + aPad;
   if (length > aRoom || length < 6) return 0;
   std::memset(aOut, 0, length);
   std::memcpy(aOut, &aFirst, 4);
@@ -192,13 +213,20 @@ struct BsnDeviceNode : phy::RadioObserver, BeaconTrackerObserver, BsnBatchSource
   void WriteBatch(TimeUs aCloseTime, MutableByteView aOut, uint8_t& aLength) override {
     aLength = 0;
     const uint32_t upTo = clock.CountAt(aCloseTime);
+    acquired = std::max(acquired, upTo);
     if (upTo <= next) return;
-    // A batch never holds more than one interval's samples; anything older
-    // (only before the first slot) is not offered.
-    if (upTo - next > maxPerBatch) next = upTo - maxPerBatch;
-    aLength = WriteBatchMsdu(size, index, next, upTo - next, 0, aOut.data, aOut.size);
-    if (aLength != 0) next = upTo;
+    // The first batch holds at most one interval's samples: anything older
+    // was acquired before the node had a slot and is not offered.
+    if (!started && upTo - next > maxPerBatch) next = upTo - maxPerBatch;
+    started = true;
+    // Overflow rule: what does not fit the slot's room waits for the next
+    // batch (a spare retransmission slot or the next data slot).
+    const uint32_t count = SamplesThatFit(size, index, next, upTo - next, aOut.size);
+    if (count == 0) return;
+    aLength = WriteBatchMsdu(size, index, next, count, 0, aOut.data, aOut.size);
+    if (aLength != 0) next += count;
   }
+  bool HasBacklog() const override { return next < acquired; }
 
   phy::SimRadio radio;
   BeaconTracker tracker;
@@ -209,6 +237,8 @@ struct BsnDeviceNode : phy::RadioObserver, BeaconTrackerObserver, BsnBatchSource
   uint32_t maxPerBatch;
   uint8_t beaconOrder;
   uint32_t next = 0;
+  uint32_t acquired = 0;
+  bool started = false;
 };
 
 BsnScheduleConfig BsnConfigFor(const CapacityRun& aRun) {
@@ -297,6 +327,8 @@ CapacityRunResult RunBsn(const CapacityRun& aRun) {
     deviceConfig.panId = kPan;
     deviceConfig.shortAddress = static_cast<ShortAddress>(0x0100 + i);
     deviceConfig.stream = admission.stream;
+    deviceConfig.guardUs = config.guardUs;
+    deviceConfig.standardIfs = config.standardIfs;
     devices.back()->device.Configure(deviceConfig);
     devices.back()->tracker.Start(kPan, 0x0000, config.beaconOrder);
     ids.push_back(devices.back()->radio.NodeId());
@@ -616,7 +648,18 @@ BatchSizeModel DeltaBatchWorstCase() {
   model.deltaOctets = static_cast<uint8_t>(app::CalculateDeltaBatchMaxSize(2) - one);
   model.firstOctets = model.deltaOctets;
   model.headerOctets = static_cast<uint8_t>(one - model.firstOctets);
+  model.worstCaseFloor = true;
   model.name = "delta-batch worst case";
+  return model;
+}
+
+BatchSizeModel DeltaBatchTypical() {
+  BatchSizeModel model;
+  model.headerOctets = static_cast<uint8_t>(app::CalculateDeltaBatchMaxSize(1) - 6);  // 22 with the values tag and length
+  model.firstOctets = 6;
+  model.deltaOctets = 4;
+  model.burstEvery = 10;
+  model.name = "delta-batch typical, 1 batch in 10 at the worst case";
   return model;
 }
 

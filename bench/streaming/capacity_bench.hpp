@@ -20,6 +20,12 @@ struct BatchSizeModel {
   uint8_t headerOctets = 6;   // stream, sequence, first-sample time
   uint8_t firstOctets = 8;    // first quaternion, 4 x int16
   uint8_t deltaOctets = 4;    // each further sample, delta coded
+  // Frames: every batch at least the delta batch's worst case (what
+  // admission can rely on), or 1 batch in burstEvery (0: none) at it, the
+  // others at the linear model (admission then sizes slots on the model and
+  // the overflow goes to spare slots).
+  bool worstCaseFloor = false;
+  uint8_t burstEvery = 0;
   const char* name = "compact";
 };
 
@@ -27,6 +33,12 @@ struct BatchSizeModel {
 // (bsn::app::CalculateDeltaBatchMaxSize, exact for n <= 21 samples): what
 // admission can rely on.
 BatchSizeModel DeltaBatchWorstCase();
+// The default: admission on the typical OrientationDeltaBatch (header at its
+// worst case 20 + values tag and length 2, first sample 6, then 4 octets a
+// sample: docs/app-profile.md measures 3.7-3.9 payload octets per sample at
+// 50-200 Hz, header included), with 1 batch in 10 at the worst case (6 per
+// sample) to exercise the overflow rule.
+BatchSizeModel DeltaBatchTypical();
 // The compact model of docs/streaming.md (6 + 8 + 4 (n - 1)).
 inline BatchSizeModel CompactModel() { return BatchSizeModel{}; }
 
@@ -40,9 +52,9 @@ struct CapacityRun {
   double seconds = 6.0;  // measured window (samples acquired in it)
   uint64_t seed = 1;
   uint8_t beaconOrder = 2;  // bsn
-  bool standardIfs = true;  // bsn: LIFS after each slot frame (false: aTurnaroundTime)
+  bool standardIfs = false;  // bsn: aTurnaroundTime after each slot frame (true: LIFS)
   bool tunedCsma = false;   // nonbeacon: macMaxCSMABackoffs 5, macMaxBE 8, macMaxFrameRetries 7
-  BatchSizeModel size = DeltaBatchWorstCase();
+  BatchSizeModel size = DeltaBatchTypical();
 };
 
 struct CapacityRunResult {
@@ -88,11 +100,11 @@ struct CapacityBenchOptions {
   std::vector<double> frameErrorRates{0.01, 0.05};
   std::vector<StreamMacMode> modes{StreamMacMode::kNonbeacon, StreamMacMode::kGts, StreamMacMode::kBsn};
   bool secured = true;    // also report secured (bsn and nonbeacon)
-  bool turnaroundGap = true;  // also report bsn with aTurnaroundTime between slots
+  bool turnaroundGap = true;  // report bsn with both gaps: LIFS and aTurnaroundTime (the default)
   bool tunedCsma = true;      // also report nonbeacon with the PIB's maximum backoffs and retries
   double seconds = 6.0;
   uint64_t seed = 1;
-  BatchSizeModel size = DeltaBatchWorstCase();
+  BatchSizeModel size = DeltaBatchTypical();
 };
 
 // Table with assumptions, or a JSON array of {mac_mode, rate_hz,

@@ -1,5 +1,6 @@
 // Standalone runner: bench_streaming_capacity [--json] [--seconds S] [--seed N]
-//                    [--compact] (the docs' compact size model instead of the delta batch's worst case)
+//                    [--compact | --worst-case] (the docs' compact size model, or every batch at the delta
+//                    batch's worst case, instead of the typical delta batch with 1 in 10 at the worst case)
 //                    [--mode bsn|nonbeacon --rate HZ --fer P --nodes N [--bo 1|2] [--secured]]  (one run)
 #include <cstdlib>
 #include <cstring>
@@ -35,6 +36,11 @@ int main(int aArgc, char** aArgv) {
     } else if (arg == "--compact") {
       options.size = bsn::bench::CompactModel();
       one.size = options.size;
+    } else if (arg == "--worst-case") {
+      options.size = bsn::bench::DeltaBatchWorstCase();
+      one.size = options.size;
+    } else if (arg == "--lifs") {
+      one.standardIfs = true;
     } else if (arg == "--tuned-csma") {
       one.tunedCsma = true;
     } else if (arg == "--turnaround-gap") {
@@ -49,7 +55,7 @@ int main(int aArgc, char** aArgv) {
                  : mode == "gts"     ? bsn::bench::StreamMacMode::kGts
                                      : bsn::bench::StreamMacMode::kBsn;
     } else {
-      std::cerr << "usage: bench_streaming_capacity [--json] [--seconds S] [--seed N] [--compact] [--mode M --rate HZ --fer P --nodes N [--bo 1|2] [--turnaround-gap] [--secured]]\n";
+      std::cerr << "usage: bench_streaming_capacity [--json] [--seconds S] [--seed N] [--compact|--worst-case] [--mode M --rate HZ --fer P --nodes N [--bo 1|2] [--lifs] [--secured]]\n";
       return 2;
     }
   }

@@ -132,6 +132,7 @@ TEST(BsnSchedulePayload, WriterRefusesCountsOverCapacityAndShortBuffers) {
 // 7680 us) and must end one aTurnaroundTime (192 us) before the next beacon.
 TEST(BsnAdmission, SlotArithmeticAndRefusalWithShortfall) {
   BsnScheduleConfig config;
+  config.standardIfs = true;
   ASSERT_EQ(BsnSchedulePlan::Validate(config), Error::kNone);
   BsnSchedulePlan plan(config);
   const BsnStreamRequest request{100, 6, 8, 4};
@@ -142,7 +143,7 @@ TEST(BsnAdmission, SlotArithmeticAndRefusalWithShortfall) {
   EXPECT_EQ(first.msduOctets, 38);
   EXPECT_EQ(first.slotUs, 2368);
   EXPECT_EQ(first.availableUs, 61440 - 192);
-  EXPECT_EQ(BsnFrameSlotUs(38, false, 32), 2368);
+  EXPECT_EQ(BsnFrameSlotUs(38, false, 32, true), 2368);
   // (61248 - 7680) / 2368 = 22.6: 22 slots, 2 of them for retransmissions.
   for (uint16_t i = 1; i < 20; ++i) {
     const BsnAdmission more = plan.Admit(static_cast<ShortAddress>(0x0100 + i), request);
@@ -160,8 +161,35 @@ TEST(BsnAdmission, SlotArithmeticAndRefusalWithShortfall) {
   EXPECT_EQ(plan.Admit(0x0105, request).status, BsnAdmissionStatus::kAlreadyAdmitted);
 }
 
+// The default gap: aTurnaroundTime 12 symbols (192 us) instead of LIFS:
+// 1696 + 192 + 32 = 1920 us (60 units); (61248 - 7680) / 1920 = 27.9 ->
+// 27 slots, 25 nodes with R = 2, the 26th short by 7680 + 28 * 1920 - 61248.
+TEST(BsnAdmission, TurnaroundGapIsTheDefault) {
+  BsnScheduleConfig config;
+  EXPECT_FALSE(config.standardIfs);
+  BsnSchedulePlan plan(config);
+  const BsnStreamRequest request{100, 6, 8, 4};
+  EXPECT_EQ(BsnFrameSlotUs(38, false, 32), 1920);
+  for (uint16_t i = 0; i < 25; ++i) {
+    const BsnAdmission more = plan.Admit(static_cast<ShortAddress>(0x0100 + i), request);
+    ASSERT_EQ(more.status, BsnAdmissionStatus::kAdmitted) << i;
+    EXPECT_EQ(more.slotUs, 1920);
+  }
+  const BsnAdmission refused = plan.Admit(0x0200, request);
+  EXPECT_EQ(refused.status, BsnAdmissionStatus::kSuperframeFull);
+  EXPECT_EQ(refused.shortfallUs, 192);
+  // The room a node's batch has in that slot: exactly the admitted 38
+  // octets (39 would need 32 us more), LIFS leaves 14 fewer.
+  EXPECT_EQ(BsnSlotMsduCapacity(1920, false, 32, false), 38);
+  EXPECT_EQ(BsnSlotMsduCapacity(1920, false, 32, true), 24);
+  EXPECT_EQ(BsnSlotMsduCapacity(10000, true, 32, false), kBsnMaxMsdu - kBsnSecurityOverhead);
+  EXPECT_EQ(BsnOwnIfsUs(18), 192);  // SIFS 12 symbols up to aMaxSIFSFrameSize
+  EXPECT_EQ(BsnOwnIfsUs(19), 640);  // LIFS 40 symbols above
+}
+
 TEST(BsnAdmission, SecurityOverheadCostsSlots) {
   BsnScheduleConfig config;
+  config.standardIfs = true;
   config.secured = true;
   BsnSchedulePlan plan(config);
   const BsnStreamRequest request{100, 6, 8, 4};

@@ -141,21 +141,28 @@ struct StreamNode : phy::RadioObserver, BeaconTrackerObserver, BsnBatchSource {
     ++syncLosses;
     tracker.Start(kStreamPan, 0x0000, beaconOrder);  // MLME-SYNC again
   }
-  // Batches of 8 + 6 + 4 (n - 1) octets: first sample index, count, node, filler.
+  // Batches of 8 + 6 + sampleOctets (n - 1) octets: first sample index,
+  // count, node, filler. As many samples as fit the slot's room; the rest
+  // wait for the next batch (overflow rule).
   void WriteBatch(TimeUs aCloseTime, MutableByteView aOut, uint8_t& aLength) override {
     aLength = 0;
     const uint32_t upTo = aCloseTime < phase ? 0 : static_cast<uint32_t>((aCloseTime - phase) / period + 1);
-    if (upTo <= next) return;
-    const uint32_t count = upTo - next;
-    const size_t length = 14 + 4 * (count - 1);
-    if (length > aOut.size || count > 255) return;
+    acquired = upTo > acquired ? upTo : acquired;
+    if (upTo <= next || aOut.size < 14) return;
+    uint32_t count = upTo - next;
+    const uint32_t fits = static_cast<uint32_t>((aOut.size - 14) / sampleOctets + 1);
+    if (count > fits) count = fits;
+    if (count > 255) count = 255;
+    const size_t length = 14 + sampleOctets * (count - 1);
     std::memset(aOut.data, 0, length);
     std::memcpy(aOut.data, &next, 4);
     aOut.data[4] = static_cast<uint8_t>(count);
     aOut.data[5] = static_cast<uint8_t>(index);
     aLength = static_cast<uint8_t>(length);
-    next = upTo;
+    largestBatch = length > largestBatch ? length : largestBatch;
+    next += count;
   }
+  bool HasBacklog() const override { return next < acquired; }
   TimeUs SampleTime(uint32_t aIndex) const { return phase + static_cast<TimeUs>(aIndex) * period; }
 
   phy::SimRadio radio;
@@ -166,6 +173,9 @@ struct StreamNode : phy::RadioObserver, BeaconTrackerObserver, BsnBatchSource {
   TimeUs phase;
   uint8_t beaconOrder;
   uint32_t next = 0;
+  uint32_t acquired = 0;      // samples acquired up to the last batch close
+  size_t sampleOctets = 4;    // octets per sample after the first
+  size_t largestBatch = 0;
   uint32_t beaconsSeen = 0;
   uint32_t syncLosses = 0;
   std::function<bool(uint32_t)> dropBeacon;  // by beacon count at this node

@@ -71,7 +71,7 @@ TEST(BsnStreamAir, DataFramesSitExactlyInTheirSlots) {
       const TimeUs start = last->beaconShr + s.SlotOffsetUs(slot);
       if (frame.start == start) {
         inSlot = true;
-        EXPECT_LE(frame.end + 640, start + s.SlotLengthUs());  // the LIFS stays inside the slot
+        EXPECT_LE(frame.end + 192 + 32, start + s.SlotLengthUs());  // gap aTurnaroundTime + guard inside the slot
       }
     }
     EXPECT_TRUE(inSlot) << "frame from stream " << int(stream) << " at " << frame.start;
@@ -147,16 +147,71 @@ TEST(BsnStreamAir, NodeMissingBeaconsResynchronisesAndItsBufferedBatchesArrive) 
 }
 
 TEST(BsnStreamAir, RefusedNodeStaysOffTheAir) {
-  StreamStar star(21, 100);
-  for (size_t i = 0; i < 20; ++i) ASSERT_EQ(star.admissions[i].status, BsnAdmissionStatus::kAdmitted) << i;
-  const BsnAdmission& refused = star.admissions[20];
+  // Default turnaround gap: 25 nodes fit at 100 Hz (TurnaroundGapIsTheDefault).
+  StreamStar star(26, 100);
+  for (size_t i = 0; i < 25; ++i) ASSERT_EQ(star.admissions[i].status, BsnAdmissionStatus::kAdmitted) << i;
+  const BsnAdmission& refused = star.admissions[25];
   EXPECT_EQ(refused.status, BsnAdmissionStatus::kSuperframeFull);
-  EXPECT_EQ(refused.shortfallUs, 896);
+  EXPECT_EQ(refused.shortfallUs, 192);
   ASSERT_EQ(star.Start(), Error::kNone);
   star.scheduler.RunUntil(kUsPerSecond);
-  const uint32_t refusedRadio = star.nodes[20]->radio.NodeId();
+  const uint32_t refusedRadio = star.nodes[25]->radio.NodeId();
   for (const AirFrame& frame : star.air.frames) EXPECT_NE(frame.node, refusedRadio);
-  for (uint8_t stream = 0; stream < 20; ++stream) ExpectContiguous(star.coordinator->Of(stream), 12);
+  for (uint8_t stream = 0; stream < 25; ++stream) ExpectContiguous(star.coordinator->Of(stream), 12);
+}
+
+// Slots of different nodes are only aTurnaroundTime apart, but a node's own
+// successive frames keep their IFS (7.5.1.3: LIFS after a frame over 18
+// octets), also when it resends in retransmission slots under frame errors.
+TEST(BsnStreamAir, OwnSuccessiveFramesKeepTheirIfs) {
+  StreamStar star(8, 100);
+  star.medium.SetFrameErrorRate(0.05);
+  ASSERT_EQ(star.Start(), Error::kNone);
+  star.scheduler.RunUntil(3 * kUsPerSecond);
+  std::map<uint32_t, const AirFrame*> last;
+  for (const AirFrame& frame : star.air.frames) {
+    auto it = last.find(frame.node);
+    if (it != last.end()) {
+      const TimeUs ifs = it->second->psdu.size() > 18 ? 640 : 192;
+      EXPECT_GE(frame.start - it->second->end, ifs) << "node " << frame.node << " at " << frame.start;
+    }
+    last[frame.node] = &frame;
+  }
+  uint32_t retransmitted = 0;
+  for (auto& node : star.nodes) retransmitted += node->device.Counters().retransmitted;
+  EXPECT_GT(retransmitted, 0u);  // the retransmission slots were used
+  for (uint8_t stream = 0; stream < 8; ++stream) ExpectContiguous(star.coordinator->Of(stream), 40);
+}
+
+// Overflow rule: admission sized node 0's slot for 4 octets per sample, but
+// its batches need 7 (fast motion). What does not fit the slot stays in the
+// node and goes in spare retransmission slots: every sample arrives once and
+// in order, no frame outgrows the slot.
+TEST(BsnStreamAir, OverflowingBatchSendsTheRemainderInSpareSlots) {
+  StreamStar star(4, 100);
+  star.nodes[0]->sampleOctets = 7;
+  ASSERT_EQ(star.Start(), Error::kNone);
+  star.scheduler.RunUntil(3 * kUsPerSecond);
+  const StreamNode& node = *star.nodes[0];
+  // Filled to the slot's room (within one sample), never more.
+  EXPECT_LE(node.largestBatch, star.admissions[0].msduOctets);
+  EXPECT_GT(node.largestBatch + 7, star.admissions[0].msduOctets);
+  EXPECT_GT(node.device.Counters().spareBatches, 0u);
+  const std::vector<Delivery> node0 = star.coordinator->Of(0);
+  ExpectContiguous(node0, 40);
+  ASSERT_FALSE(node0.empty());
+  EXPECT_EQ(node0.front().first, 0u);
+  // Everything acquired up to 2 BIs before the end has been delivered.
+  const uint32_t delivered = node0.back().first + node0.back().count;
+  const uint32_t acquiredEarlier =
+      static_cast<uint32_t>((3 * kUsPerSecond - 2 * kBi - node.phase) / node.period + 1);
+  EXPECT_GE(delivered, acquiredEarlier);
+  EXPECT_TRUE(star.coordinator->lost.empty());
+  EXPECT_EQ(star.coordinator->schedule.Counters().duplicates, 0u);
+  // Without the spare slots the backlog would grow by 3 octets a sample:
+  // 7 samples a BI need 14 + 6 * 7 = 56 octets in a 38-octet room.
+  EXPECT_LE(node.acquired - node.next, 2u * star.admissions[0].samplesPerBatch);
+  for (uint8_t stream = 1; stream < 4; ++stream) ExpectContiguous(star.coordinator->Of(stream), 40);
 }
 
 std::vector<std::pair<uint8_t, uint8_t>> RunLossy(uint64_t aSeed) {

@@ -32,6 +32,16 @@ TimeUs BsnFrameSlotUs(uint8_t aMsdu, bool aSecured, TimeUs aGuardUs, bool aStand
   return static_cast<TimeUs>(kBsnPhyOverhead + mpdu) * kOctetUs + static_cast<TimeUs>(ifsSymbols) * kSymbolUs + aGuardUs;
 }
 
+uint8_t BsnSlotMsduCapacity(TimeUs aSlotUs, bool aSecured, TimeUs aGuardUs, bool aStandardIfs) {
+  uint8_t msdu = static_cast<uint8_t>(kBsnMaxMsdu - (aSecured ? kBsnSecurityOverhead : 0));
+  while (msdu > 0 && BsnFrameSlotUs(msdu, aSecured, aGuardUs, aStandardIfs) > aSlotUs) --msdu;
+  return msdu;
+}
+
+TimeUs BsnOwnIfsUs(uint32_t aMpdu) {
+  return static_cast<TimeUs>(aMpdu > kMaxSifsFrameSize ? kMinLifsSymbols : kMinSifsSymbols) * kSymbolUs;
+}
+
 Error BsnSchedulePlan::Validate(const BsnScheduleConfig& aConfig) {
   BSN_RETURN_IF_ERROR(SuperframeTiming::Validate(aConfig.beaconOrder, aConfig.superframeOrder));
   if (aConfig.finalCapSlot > 15 || aConfig.retxSlots > kBsnMaxRetxSlots || aConfig.guardUs < 0) {

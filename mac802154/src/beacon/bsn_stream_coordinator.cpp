@@ -174,19 +174,38 @@ void BsnStreamCoordinator::FlushStale(TimeUs aNow) {
 
 void BsnStreamCoordinator::AssignRetransmissions(BsnSchedule& aNext) {
   for (uint8_t i = 0; i < aNext.retxSlots; ++i) aNext.retxOwner[i] = kBsnNoOwner;
-  uint8_t assigned = 0;
-  // Two passes round robin from the cursor: first nodes whose data slot came
-  // up empty (their batch is surely still unacknowledged) or that flagged
-  // more pending, then second slots for those that flagged pending.
-  for (int pass = 0; pass < 2 && assigned < aNext.retxSlots; ++pass) {
-    for (uint8_t k = 0; k < kBsnMaxStreams && assigned < aNext.retxSlots; ++k) {
+  // Candidates in two passes round robin from the cursor: first nodes whose
+  // data slot came up empty (their batch is surely still unacknowledged) or
+  // that flagged more pending (a backlog included), then second slots for
+  // those that flagged pending.
+  uint8_t candidates[2 * kBsnMaxStreams];
+  uint8_t count = 0;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (uint8_t k = 0; k < kBsnMaxStreams; ++k) {
       const uint8_t stream = static_cast<uint8_t>((mRetxCursor + k) % kBsnMaxStreams);
       if (!mPlan.IsAdmitted(stream) || !mStreams[stream].started) continue;
       const StreamState& state = mStreams[stream];
-      const bool wants = pass == 0 ? (!state.dataSeen || state.pending) : state.pending;
-      if (!wants) continue;
-      aNext.retxOwner[assigned++] = stream;
+      if (pass == 0 ? (!state.dataSeen || state.pending) : state.pending) candidates[count++] = stream;
+    }
+  }
+  // With only aTurnaroundTime between slots a node must not own two
+  // adjacent slots (its own frames need an IFS, 7.5.1.3): a candidate that
+  // would follow itself, or precede its own data slot, waits for a later slot.
+  const bool tight = !mPlan.Config().standardIfs;
+  bool taken[2 * kBsnMaxStreams] = {};
+  for (uint8_t slot = 0; slot < aNext.retxSlots; ++slot) {
+    for (uint8_t c = 0; c < count; ++c) {
+      if (taken[c]) continue;
+      const uint8_t stream = candidates[c];
+      const uint8_t after = aNext.OwnerOf(static_cast<uint8_t>(slot + 1));
+      if (tight && ((slot > 0 && aNext.retxOwner[slot - 1] == stream) ||
+                    (slot + 1 == aNext.retxSlots && after == stream))) {
+        continue;
+      }
+      aNext.retxOwner[slot] = stream;
+      taken[c] = true;
       ++mCounters.retxGranted;
+      break;
     }
   }
   mRetxCursor = static_cast<uint8_t>((mRetxCursor + 1) % kBsnMaxStreams);

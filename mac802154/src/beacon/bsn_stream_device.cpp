@@ -58,6 +58,7 @@ void BsnStreamDevice::HandleBeacon(const TrackedBeacon& aBeacon) {
   mSentCount = 0;
   for (uint8_t i = 0; i < mRingCount; ++i) mRing[i].sentThisSuperframe = false;
   mSecured = schedule.secured && mConfig.padForSecurity;
+  mSlotRoom = BsnSlotMsduCapacity(schedule.SlotLengthUs(), schedule.secured, mConfig.guardUs, mConfig.standardIfs);
   mBeaconIntervalUs = SuperframeTiming(aBeacon.superframe.beaconOrder, aBeacon.superframe.superframeOrder)
                           .BeaconIntervalUs();
 
@@ -83,12 +84,13 @@ void BsnStreamDevice::ArmNext() {
   mTimer.StartAt(at > mScheduler.Now() ? at : mScheduler.Now());
 }
 
-void BsnStreamDevice::CloseBatch(TimeUs aSlotTime) {
+bool BsnStreamDevice::CloseBatch(TimeUs aSlotTime) {
   uint8_t msdu[kBsnMaxMsdu];
   uint8_t length = 0;
-  const uint8_t room = static_cast<uint8_t>(kBsnMaxMsdu - (mSecured ? kBsnSecurityOverhead : 0));
+  const uint8_t frameRoom = static_cast<uint8_t>(kBsnMaxMsdu - (mSecured ? kBsnSecurityOverhead : 0));
+  const uint8_t room = mSlotRoom != 0 && mSlotRoom < frameRoom ? mSlotRoom : frameRoom;
   mSource.WriteBatch(aSlotTime, MutableByteView(msdu, room), length);
-  if (length == 0 || length > room) return;
+  if (length == 0 || length > room) return false;
   if (mRingCount == kBsnRingDepth) {
     RemoveFromRing(0);
     ++mCounters.overflow;
@@ -99,6 +101,19 @@ void BsnStreamDevice::CloseBatch(TimeUs aSlotTime) {
   batch.sentThisSuperframe = false;
   std::memcpy(batch.msdu, msdu, length);
   ++mCounters.batches;
+  return true;
+}
+
+bool BsnStreamDevice::TooCloseToNext(const Batch& aBatch, const Planned& aPlanned) const {
+  // 7.5.1.3 binds a device's own successive frames: the slot gap may be
+  // only aTurnaroundTime, so a frame followed by this node's own adjacent
+  // slot must end an IFS before it; the later slot (the data slot, when it
+  // is the next) is kept.
+  if (mPlannedNext >= mPlannedCount) return false;
+  const Planned& next = mPlanned[mPlannedNext];
+  const uint32_t mpdu = kBsnMacOverhead + aBatch.length + (mSecured ? kBsnSecurityOverhead : 0u);
+  const TimeUs end = aPlanned.shr + static_cast<TimeUs>(kBsnPhyOverhead + mpdu) * 2 * kSymbolUs;
+  return end + BsnOwnIfsUs(mpdu) > next.shr;
 }
 
 bool BsnStreamDevice::Transmit(const Batch& aBatch, uint8_t aSlot, bool aRetransmission) {
@@ -114,7 +129,7 @@ bool BsnStreamDevice::Transmit(const Batch& aBatch, uint8_t aSlot, bool aRetrans
   Frame frame;
   frame.type = static_cast<uint8_t>(FrameType::kData);
   frame.sequence = aBatch.sequence;  // the batch sequence: a resend keeps it (7.5.6.1)
-  frame.framePending = others > 0;   // asks for a retransmission slot
+  frame.framePending = others > 0 || mSource.HasBacklog();  // asks for a retransmission slot
   frame.dst = MacAddress::None();    // to the PAN coordinator (7.5.6.2)
   frame.srcPanId = mConfig.panId;
   frame.src = MacAddress::Short(mConfig.shortAddress);
@@ -134,13 +149,22 @@ void BsnStreamDevice::HandleTimer() {
   if (mPlannedNext >= mPlannedCount) return;
   const Planned planned = mPlanned[mPlannedNext++];
   switch (planned.action) {
-    case Action::kRetransmit:
-      for (uint8_t i = 0; i < mRingCount; ++i) {
-        if (mRing[i].sentThisSuperframe) continue;
-        if (Transmit(mRing[i], planned.slot, true)) mRing[i].sentThisSuperframe = true;
+    case Action::kRetransmit: {
+      uint8_t pick = 0;
+      while (pick < mRingCount && mRing[pick].sentThisSuperframe) ++pick;
+      // Nothing unacknowledged to resend: the slot is spare for the
+      // remainder of an overflowing batch.
+      if (pick == mRingCount && mSource.HasBacklog() && mRingCount < kBsnRingDepth && CloseBatch(planned.shr)) {
+        ++mCounters.spareBatches;
+      }
+      if (pick == mRingCount) break;
+      if (TooCloseToNext(mRing[pick], planned)) {
+        ++mCounters.ifsSkipped;
         break;
       }
+      if (Transmit(mRing[pick], planned.slot, true)) mRing[pick].sentThisSuperframe = true;
       break;
+    }
     case Action::kData:
       CloseBatch(planned.shr);
       if (mRingCount > 0 && !mRing[mRingCount - 1].sentThisSuperframe &&

@@ -34,11 +34,13 @@ struct BsnScheduleConfig {
   uint8_t retxSlots = 2;         // reserved per superframe for retransmissions
   bool secured = false;          // every frame carries kBsnSecurityOverhead more octets
   TimeUs guardUs = 32;           // between slots, for timer and clock error (sync is within 2 us)
-  // Gap after each slot frame: the standard IFS (LIFS above 18 octets,
-  // 7.5.1.3: what a receiver is given between two frames of one device), or
-  // only aTurnaroundTime (slots of different nodes, a receiver that empties
-  // its frame buffer within 192 us).
-  bool standardIfs = true;
+  // Gap after each slot frame: only aTurnaroundTime (the default: adjacent
+  // slots belong to different nodes, and a receiver that empties its frame
+  // buffer within 192 us needs no more), or the standard IFS (LIFS above 18
+  // octets, 7.5.1.3: what a receiver is given between two frames of one
+  // device). A node never uses two adjacent slots closer than its own IFS
+  // (BsnStreamDevice skips the earlier retransmission slot).
+  bool standardIfs = false;
 };
 
 // A stream's needs: rate and the size model of its batch MSDU,
@@ -76,7 +78,12 @@ struct BsnAdmission {
 
 // Airtime of a schedule frame with aMsdu octets plus its IFS (LIFS above
 // aMaxSIFSFrameSize, 7.5.1.3; aTurnaroundTime without aStandardIfs) and the guard.
-TimeUs BsnFrameSlotUs(uint8_t aMsdu, bool aSecured, TimeUs aGuardUs, bool aStandardIfs = true);
+TimeUs BsnFrameSlotUs(uint8_t aMsdu, bool aSecured, TimeUs aGuardUs, bool aStandardIfs = false);
+// The longest MSDU whose BsnFrameSlotUs fits in aSlotUs (0: none), capped at
+// what a 127-octet frame holds: the room a node's batch has in its slot.
+uint8_t BsnSlotMsduCapacity(TimeUs aSlotUs, bool aSecured, TimeUs aGuardUs, bool aStandardIfs);
+// IFS a device leaves after its own frame of aMpdu octets (7.5.1.3).
+TimeUs BsnOwnIfsUs(uint32_t aMpdu);
 
 class BsnSchedulePlan {
  public:

@@ -28,9 +28,15 @@ class BsnBatchSource {
   ~BsnBatchSource() = default;  // never deleted through the interface: no heap in the core
 
  public:
-  // Writes the batch of everything acquired up to aCloseTime (scheduler
-  // time) into aOut; aLength = 0 when there is nothing to send.
+  // Writes the batch of what was acquired up to aCloseTime (scheduler time)
+  // into aOut; aLength = 0 when there is nothing to send. aOut.size is the
+  // room of the slot (admission sized it for the typical batch): samples
+  // that do not fit stay in the source for the next batch (overflow rule,
+  // docs/streaming.md), never dropped.
   virtual void WriteBatch(TimeUs aCloseTime, MutableByteView aOut, uint8_t& aLength) = 0;
+  // True while samples left over by an overflowing batch wait: the device
+  // then asks for a retransmission slot and closes a batch in it.
+  virtual bool HasBacklog() const { return false; }
 };
 
 struct BsnDeviceConfig {
@@ -41,6 +47,10 @@ struct BsnDeviceConfig {
   // frames are secured (the airtime of the auxiliary header and MIC; the
   // CCM* transform itself belongs to the MAC security step).
   bool padForSecurity = true;
+  // As in the coordinator's BsnScheduleConfig: what the slot length holds
+  // besides the frame (gives the batch's room in the slot).
+  TimeUs guardUs = 32;
+  bool standardIfs = false;
 };
 
 struct BsnDeviceCounters {
@@ -52,6 +62,8 @@ struct BsnDeviceCounters {
   uint32_t predictedSlots = 0; // sent in the data slot predicted from the last beacon (this one missed)
   uint32_t silentSlots = 0;    // batches closed without sending (too many beacons missed)
   uint32_t malformedSchedules = 0;
+  uint32_t ifsSkipped = 0;     // retransmission slots left unused: the node's next slot follows closer than its IFS
+  uint32_t spareBatches = 0;   // batches of overflow remainder closed in a retransmission slot
 };
 
 class BsnStreamDevice {
@@ -91,7 +103,8 @@ class BsnStreamDevice {
 
   void HandleTimer();
   void ArmNext();
-  void CloseBatch(TimeUs aSlotTime);
+  bool CloseBatch(TimeUs aSlotTime);
+  bool TooCloseToNext(const Batch& aBatch, const Planned& aPlanned) const;
   void ReleaseAcked(const BsnSchedule& aSchedule);
   void RemoveFromRing(uint8_t aIndex);
   bool Transmit(const Batch& aBatch, uint8_t aSlot, bool aRetransmission);
@@ -105,6 +118,7 @@ class BsnStreamDevice {
   uint8_t mPlannedCount = 0;
   uint8_t mPlannedNext = 0;
   bool mSecured = false;
+  uint8_t mSlotRoom = 0;  // MSDU room of a slot (0 before the first schedule)
   TimeUs mBeaconIntervalUs = 0;
   bool mHaveBsn = false;
   uint8_t mLastBsn = 0;       // of the current superframe (predicted after a missed beacon)
