@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "varint.hpp"
+
 namespace bsn {
 namespace app {
 
@@ -10,19 +12,6 @@ namespace {
 
 constexpr size_t kTagLength = 1;  // Field numbers below 16.
 constexpr size_t kComponents = 4;
-
-constexpr size_t VarintLength(uint32_t aValue) {
-  size_t length = 1;
-  while (aValue >= 0x80) {
-    aValue >>= 7;
-    ++length;
-  }
-  return length;
-}
-
-constexpr uint32_t ZigZag(int32_t aValue) {
-  return (static_cast<uint32_t>(aValue) << 1) ^ static_cast<uint32_t>(aValue >> 31);
-}
 
 constexpr size_t kMaxValueOctets = 2;
 static_assert(VarintLength(ZigZag(-kDeltaMaxResidual)) == kMaxValueOctets, "");

@@ -7,6 +7,8 @@
 #include <pb_decode.h>
 #include <pb_encode.h>
 
+#include "varint.hpp"
+
 namespace bsn {
 namespace app {
 
@@ -30,20 +32,6 @@ static_assert(sizeof(bsn_NodeFrame{}.payload.bytes) == kMaxAppPayload,
               "bsn_host_link.options NodeFrame.payload max_size must equal kMaxAppPayload");
 
 namespace {
-
-// Octets of a varint holding aValue (protobuf encoding).
-constexpr size_t VarintLength(uint64_t aValue) {
-  size_t length = 1;
-  while (aValue >= 0x80) {
-    aValue >>= 7;
-    ++length;
-  }
-  return length;
-}
-
-constexpr uint32_t ZigZag(int32_t aValue) {
-  return (static_cast<uint32_t>(aValue) << 1) ^ static_cast<uint32_t>(aValue >> 31);
-}
 
 constexpr size_t kTagLength = 1;  // Every field number here is below 16.
 constexpr size_t kFloatFieldLength = kTagLength + 4;

@@ -170,6 +170,11 @@ bsn_CoordinatorStatus MakeWorstCaseCoordinatorStatus() {
   status.counters.malformed_dropped = kMaxU32;
   status.counters.host_commands = kMaxU32;
   status.counters.host_frames_damaged = kMaxU32;
+  status.counters.security_rejected = kMaxU32;
+  status.counters.mic_failures = kMaxU32;
+  status.counters.replays = kMaxU32;
+  status.counters.unknown_key = kMaxU32;
+  status.counters.joins_refused = kMaxU32;
   status.nodes_count = sizeof(status.nodes) / sizeof(status.nodes[0]);
   for (pb_size_t i = 0; i < status.nodes_count; ++i) {
     bsn_NodeEntry& entry = status.nodes[i];

@@ -112,60 +112,64 @@ class WireReader {
   const uint8_t* mEnd;
 };
 
-// Each field at most once: a repeated scalar is legal protobuf (the last
-// one wins) but not canonical, so nanopb handles it.
-bool FirstTime(uint32_t& aSeen, uint32_t aField) {
-  const uint32_t bit = 1u << aField;
-  if ((aSeen & bit) != 0) {
-    return false;
-  }
-  aSeen |= bit;
-  return true;
-}
-
-bool FastNodeFrame(ByteView aBytes, bsn_NodeFrame& aFrame) {
+// Calls aReadField(field, wireType, reader) for every field; false as soon as
+// one is not for the fast path. Each field at most once: a repeated scalar
+// is legal protobuf (the last one wins) but not canonical, so nanopb
+// handles it.
+template <typename FieldReader>
+bool ForEachField(ByteView aBytes, FieldReader&& aReadField) {
   WireReader reader(aBytes);
   uint32_t seen = 0;
   while (!reader.AtEnd()) {
     uint32_t field = 0;
     uint32_t type = 0;
-    if (!reader.Tag(field, type) || !FirstTime(seen, field)) {
+    if (!reader.Tag(field, type) || (seen & (1u << field)) != 0) {
       return false;
     }
+    seen |= 1u << field;
+    if (!aReadField(field, type, reader)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool FastNodeFrame(ByteView aBytes, bsn_NodeFrame& aFrame) {
+  return ForEachField(aBytes, [&aFrame](uint32_t aField, uint32_t aType, WireReader& aReader) {
     uint32_t narrow = 0;
     bool ok = false;
-    switch (field) {
+    switch (aField) {
       case bsn_NodeFrame_rx_time_us_tag:
-        ok = type == kVarint && reader.Varint(aFrame.rx_time_us, 10);
+        ok = aType == kVarint && aReader.Varint(aFrame.rx_time_us, 10);
         break;
       case bsn_NodeFrame_short_address_tag:
-        ok = type == kVarint && reader.Uint(narrow, UINT16_MAX);
+        ok = aType == kVarint && aReader.Uint(narrow, UINT16_MAX);
         aFrame.short_address = static_cast<uint16_t>(narrow);
         break;
       case bsn_NodeFrame_ieee_address_tag:
-        ok = type == kFixed64 && reader.Fixed64(aFrame.ieee_address);
+        ok = aType == kFixed64 && aReader.Fixed64(aFrame.ieee_address);
         break;
       case bsn_NodeFrame_rssi_dbm_tag: {
         int32_t rssi = 0;
-        ok = type == kVarint && reader.Sint(rssi, INT8_MAX);
+        ok = aType == kVarint && aReader.Sint(rssi, INT8_MAX);
         aFrame.rssi_dbm = static_cast<int8_t>(rssi);
         break;
       }
       case bsn_NodeFrame_lqi_tag:
-        ok = type == kVarint && reader.Uint(narrow, UINT8_MAX);
+        ok = aType == kVarint && aReader.Uint(narrow, UINT8_MAX);
         aFrame.lqi = static_cast<uint8_t>(narrow);
         break;
       case bsn_NodeFrame_cluster_id_tag:
-        ok = type == kVarint && reader.Uint(narrow, UINT16_MAX);
+        ok = aType == kVarint && aReader.Uint(narrow, UINT16_MAX);
         aFrame.cluster_id = static_cast<uint16_t>(narrow);
         break;
       case bsn_NodeFrame_aps_counter_tag:
-        ok = type == kVarint && reader.Uint(narrow, UINT8_MAX);
+        ok = aType == kVarint && aReader.Uint(narrow, UINT8_MAX);
         aFrame.aps_counter = static_cast<uint8_t>(narrow);
         break;
       case bsn_NodeFrame_payload_tag: {
         ByteView payload;
-        ok = type == kDelimited && reader.Delimited(payload) && payload.size <= sizeof(aFrame.payload.bytes);
+        ok = aType == kDelimited && aReader.Delimited(payload) && payload.size <= sizeof(aFrame.payload.bytes);
         if (ok) {
           std::memcpy(aFrame.payload.bytes, payload.data, payload.size);
           aFrame.payload.size = static_cast<pb_size_t>(payload.size);
@@ -175,44 +179,34 @@ bool FastNodeFrame(ByteView aBytes, bsn_NodeFrame& aFrame) {
       default:
         break;
     }
-    if (!ok) {
-      return false;
-    }
-  }
-  return true;
+    return ok;
+  });
 }
 
 bool FastOrientationBatch(ByteView aBytes, bsn_OrientationBatch& aBatch) {
-  WireReader reader(aBytes);
-  uint32_t seen = 0;
-  while (!reader.AtEnd()) {
-    uint32_t field = 0;
-    uint32_t type = 0;
-    if (!reader.Tag(field, type) || !FirstTime(seen, field)) {
-      return false;
-    }
+  return ForEachField(aBytes, [&aBatch](uint32_t aField, uint32_t aType, WireReader& aReader) {
     bool ok = false;
-    switch (field) {
+    switch (aField) {
       case bsn_OrientationBatch_first_sample_index_tag:
-        ok = type == kVarint && reader.Uint(aBatch.first_sample_index, UINT32_MAX);
+        ok = aType == kVarint && aReader.Uint(aBatch.first_sample_index, UINT32_MAX);
         break;
       case bsn_OrientationBatch_sample_period_us_tag:
-        ok = type == kVarint && reader.Uint(aBatch.sample_period_us, UINT32_MAX);
+        ok = aType == kVarint && aReader.Uint(aBatch.sample_period_us, UINT32_MAX);
         break;
       case bsn_OrientationBatch_first_sample_time_us_tag:
-        ok = type == kVarint && reader.Uint(aBatch.first_sample_time_us, UINT32_MAX);
+        ok = aType == kVarint && aReader.Uint(aBatch.first_sample_time_us, UINT32_MAX);
         break;
       case bsn_OrientationBatch_representation_tag: {
         uint32_t value = 0;
         // Only the enumerators: other values (negative ones are 10-octet
         // varints) go to nanopb and then to the validation.
-        ok = type == kVarint && reader.Uint(value, _bsn_Representation_MAX);
+        ok = aType == kVarint && aReader.Uint(value, _bsn_Representation_MAX);
         aBatch.representation = static_cast<bsn_Representation>(value);
         break;
       }
       case bsn_OrientationBatch_samples_tag: {
         ByteView packed;
-        ok = type == kDelimited && reader.Delimited(packed);
+        ok = aType == kDelimited && aReader.Delimited(packed);
         WireReader values(packed);
         while (ok && !values.AtEnd()) {
           int32_t value = 0;
@@ -224,21 +218,18 @@ bool FastOrientationBatch(ByteView aBytes, bsn_OrientationBatch& aBatch) {
       }
       case bsn_OrientationBatch_flags_tag: {
         uint32_t flags = 0;
-        ok = type == kVarint && reader.Uint(flags, UINT8_MAX);
+        ok = aType == kVarint && aReader.Uint(flags, UINT8_MAX);
         aBatch.flags = static_cast<uint8_t>(flags);
         break;
       }
       case bsn_OrientationBatch_dropped_components_tag:
-        ok = type == kVarint && reader.Uint(aBatch.dropped_components, UINT32_MAX);
+        ok = aType == kVarint && aReader.Uint(aBatch.dropped_components, UINT32_MAX);
         break;
       default:
         break;
     }
-    if (!ok) {
-      return false;
-    }
-  }
-  return true;
+    return ok;
+  });
 }
 
 }  // namespace

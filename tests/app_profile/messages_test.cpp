@@ -180,7 +180,9 @@ TEST(AppProfileMessages, ValidationRejectsValuesOutsideTheBudgetRanges) {
   SetRawEnum(mode.action.set_stream_mode.mode, 3);
   EXPECT_EQ(ValidateCommand(mode), Error::kInvalidArgs);
   mode.which_action = bsn_Command_set_representation_tag;
-  SetRawEnum(mode.action.set_representation.representation, 3);
+  SetRawEnum(mode.action.set_representation.representation, 3);  // QUATERNION_DELTA
+  EXPECT_EQ(ValidateCommand(mode), Error::kNone);
+  SetRawEnum(mode.action.set_representation.representation, 4);
   EXPECT_EQ(ValidateCommand(mode), Error::kInvalidArgs);
 
   // Enum values outside the enumerators arrive from the wire as integers
