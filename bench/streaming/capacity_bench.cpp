@@ -61,8 +61,8 @@ bool IsBurst(const BatchSizeModel& aSize, uint32_t aNode, uint32_t aFirst) {
 uint8_t BatchOctets(const BatchSizeModel& aSize, uint32_t aCount, bool aBurst = false) {
   const size_t linear = aSize.headerOctets + aSize.firstOctets + (aCount - 1) * aSize.deltaOctets;
   // The delta batch's length prefix grows to 2 octets from 22 samples on.
-  const size_t octets =
-      aSize.worstCaseFloor || aBurst ? std::max(linear, app::CalculateDeltaBatchMaxSize(aCount)) : linear;
+  const size_t worst = app::CalculateDeltaBatchMaxSize(aCount) - aSize.omittedHeaderOctets;
+  const size_t octets = aSize.worstCaseFloor || aBurst ? std::max(linear, worst) : linear;
   return static_cast<uint8_t>(octets > 255 ? 255 : octets);
 }
 
@@ -653,13 +653,24 @@ BatchSizeModel DeltaBatchWorstCase() {
   return model;
 }
 
-BatchSizeModel DeltaBatchTypical() {
+BatchSizeModel DeltaBatchTypicalFullHeader() {
   BatchSizeModel model;
   model.headerOctets = static_cast<uint8_t>(app::CalculateDeltaBatchMaxSize(1) - 6);  // 22 with the values tag and length
   model.firstOctets = 6;
   model.deltaOctets = 4;
-  model.burstEvery = 10;
-  model.name = "delta-batch typical, 1 batch in 10 at the worst case";
+  model.burstEvery = 30;
+  model.name = "delta-batch typical, full header, 1 batch in 30 at the worst case";
+  return model;
+}
+
+BatchSizeModel DeltaBatchTypical() {
+  // Index (tag + 5), period (tag + 3: <= 1 s) and time (tag + 5) at their
+  // longest: what CalculateDeltaBatchMaxSize counts and the slot form omits.
+  constexpr uint8_t kOmitted = 16;
+  BatchSizeModel model = DeltaBatchTypicalFullHeader();
+  model.omittedHeaderOctets = kOmitted;
+  model.headerOctets = static_cast<uint8_t>(model.headerOctets - kOmitted);  // 6
+  model.name = "slot-form delta batch typical, 1 batch in 30 at the worst case";
   return model;
 }
 

@@ -26,6 +26,9 @@ struct BatchSizeModel {
   // the overflow goes to spare slots).
   bool worstCaseFloor = false;
   uint8_t burstEvery = 0;
+  // Header octets the slot form leaves out of that worst case (16: index,
+  // period and time, mac/beacon/bsn_slot_batch.hpp); 0: the full message.
+  uint8_t omittedHeaderOctets = 0;
   const char* name = "compact";
 };
 
@@ -33,12 +36,15 @@ struct BatchSizeModel {
 // (bsn::app::CalculateDeltaBatchMaxSize, exact for n <= 21 samples): what
 // admission can rely on.
 BatchSizeModel DeltaBatchWorstCase();
-// The default: admission on the typical OrientationDeltaBatch (header at its
-// worst case 20 + values tag and length 2, first sample 6, then 4 octets a
-// sample: docs/app-profile.md measures 3.7-3.9 payload octets per sample at
-// 50-200 Hz, header included), with 1 batch in 10 at the worst case (6 per
-// sample) to exercise the overflow rule.
+// The default: admission on the typical slot-form OrientationDeltaBatch
+// (header without index, period and time at its worst case: flags 2,
+// dropped component 2, values tag and length 2; first sample 6, then 4
+// octets a sample: docs/app-profile.md measures 3.7-3.9 payload octets per
+// sample at 50-200 Hz, header included), with 1 batch in 30 at the worst
+// case (6 per sample: an assumption, not measured) to exercise the overflow rule.
 BatchSizeModel DeltaBatchTypical();
+// The same with the full 20-octet header (no slot form).
+BatchSizeModel DeltaBatchTypicalFullHeader();
 // The compact model of docs/streaming.md (6 + 8 + 4 (n - 1)).
 inline BatchSizeModel CompactModel() { return BatchSizeModel{}; }
 

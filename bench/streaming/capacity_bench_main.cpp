@@ -1,6 +1,7 @@
 // Standalone runner: bench_streaming_capacity [--json] [--seconds S] [--seed N]
-//                    [--compact | --worst-case] (the docs' compact size model, or every batch at the delta
-//                    batch's worst case, instead of the typical delta batch with 1 in 10 at the worst case)
+//                    [--compact | --full-header | --worst-case] (the docs' compact size model, the typical
+//                    delta batch with its full header, or every batch at the full delta batch's worst case,
+//                    instead of the typical slot-form delta batch with 1 in 30 at the worst case)
 //                    [--mode bsn|nonbeacon --rate HZ --fer P --nodes N [--bo 1|2] [--secured]]  (one run)
 #include <cstdlib>
 #include <cstring>
@@ -36,6 +37,13 @@ int main(int aArgc, char** aArgv) {
     } else if (arg == "--compact") {
       options.size = bsn::bench::CompactModel();
       one.size = options.size;
+    } else if (arg == "--burst-every" && hasValue) {
+      // Set after the size model flag: 1 batch in N at the worst case, 0 none.
+      options.size.burstEvery = static_cast<uint8_t>(std::atoi(aArgv[++i]));
+      one.size.burstEvery = options.size.burstEvery;
+    } else if (arg == "--full-header") {
+      options.size = bsn::bench::DeltaBatchTypicalFullHeader();
+      one.size = options.size;
     } else if (arg == "--worst-case") {
       options.size = bsn::bench::DeltaBatchWorstCase();
       one.size = options.size;
@@ -55,7 +63,7 @@ int main(int aArgc, char** aArgv) {
                  : mode == "gts"     ? bsn::bench::StreamMacMode::kGts
                                      : bsn::bench::StreamMacMode::kBsn;
     } else {
-      std::cerr << "usage: bench_streaming_capacity [--json] [--seconds S] [--seed N] [--compact|--worst-case] [--mode M --rate HZ --fer P --nodes N [--bo 1|2] [--lifs] [--secured]]\n";
+      std::cerr << "usage: bench_streaming_capacity [--json] [--seconds S] [--seed N] [--compact|--full-header|--worst-case] [--burst-every N] [--mode M --rate HZ --fer P --nodes N [--bo 1|2] [--lifs] [--secured]]\n";
       return 2;
     }
   }

@@ -5,6 +5,11 @@ bsn_add_test(streaming_test
   SOURCES bsn_schedule_test.cpp bsn_stream_air_test.cpp frame_error_test.cpp tshark_stream_test.cpp
   LIBS bsn_mac_beacon bsn_stack_sim)
 
+# Slot-frame batches rebuilt into the app profile's OrientationDeltaBatch.
+bsn_add_test(streaming_slot_batch_test
+  SOURCES bsn_slot_batch_test.cpp
+  LIBS bsn_mac_beacon bsn_app_profile)
+
 # One point of `bsn bench capacity` (the bench itself is bench/streaming/).
 bsn_add_test(streaming_capacity_smoke_test
   SOURCES capacity_smoke_test.cpp

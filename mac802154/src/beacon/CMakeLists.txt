@@ -12,5 +12,6 @@ bsn_core_library(bsn_mac_beacon
   bsn_admission.cpp
   bsn_stream_coordinator.cpp
   bsn_stream_device.cpp
+  bsn_slot_batch.cpp
 )
 target_link_libraries(bsn_mac_beacon PUBLIC bsn_mac)
