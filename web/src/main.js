@@ -51,20 +51,60 @@ function onFrame(frame) {
       for (const [t, r, p, y] of node.series) plots.euler.push(t, [r, p, y]);
     }
   }
-  // Joint angles at the frame's time from the latest orientation of each pair.
-  const bySegment = {};
-  let t = null;
-  for (const node of state.nodes.values()) {
-    const segment = segmentOf(node.label);
-    if (segment && node.q) bySegment[segment] = node;
-    if (node.t !== undefined) t = t === null ? node.t : Math.max(t, node.t);
-  }
-  if (t !== null && JOINTS.some(([p, d]) => bySegment[p] && bySegment[d])) {
-    plots.joints.push(t, JOINTS.map(([p, d]) => (bySegment[p] && bySegment[d] ? flexionDeg(bySegment[p].q, bySegment[d].q) : null)));
-  }
+  updateJoints(frame.nodes);
   scene.update(frame.nodes);
   state.dirty = true;
   refreshNodeSelect();
+}
+
+// Joint angles from time-aligned samples: nodes send their samples in
+// batches at different moments, so the latest orientations of two nodes can
+// be a batch (100 ms) apart. Each node's 50 Hz series points (with their
+// quaternion) are kept for a few seconds; on the grid of one clock node's
+// times, older than JOINT_DELAY_S so every node's batch has arrived, each
+// joint takes the samples of its two segments nearest in time (within half
+// a 50 Hz period), as the simulator's knee check does.
+const HISTORY_S = 3;
+const JOINT_DELAY_S = 0.3;
+const history = new Map();  // segment -> [{t, q}]
+let jointGrid = [];         // clock-node times not yet turned into joint points
+
+function nearest(points, t) {
+  let best = null;
+  for (let i = points.length - 1; i >= 0; --i) {
+    const dt = Math.abs(points[i].t - t);
+    if (best === null || dt < Math.abs(best.t - t)) best = points[i];
+    if (points[i].t < t - 0.05) break;
+  }
+  return best && Math.abs(best.t - t) <= 0.011 ? best : null;
+}
+
+function updateJoints(nodes) {
+  let latest = -Infinity;
+  let clock = null;
+  for (const node of nodes) {
+    const segment = segmentOf(node.label);
+    if (!segment || node.series.length === 0) continue;
+    const points = history.get(segment) || [];
+    if (points.length && node.series[0][0] < points[points.length - 1].t - 1) points.length = 0;  // a seek
+    for (const p of node.series) points.push({ t: p[0], q: [p[4], p[5], p[6], p[7]] });
+    while (points.length && points[0].t < points[points.length - 1].t - HISTORY_S) points.shift();
+    history.set(segment, points);
+    latest = Math.max(latest, points[points.length - 1].t);
+    if (segment === 'pelvis' || (clock === null && segment.startsWith('thigh'))) clock = node;
+  }
+  if (clock) for (const p of clock.series) jointGrid.push(p[0]);
+  const horizon = latest - JOINT_DELAY_S;
+  while (jointGrid.length && jointGrid[0] <= horizon) {
+    const t = jointGrid.shift();
+    const values = JOINTS.map(([p, d]) => {
+      const a = history.has(p) && nearest(history.get(p), t);
+      const b = history.has(d) && nearest(history.get(d), t);
+      return a && b ? flexionDeg(a.q, b.q) : null;
+    });
+    if (values.some((v) => v !== null)) plots.joints.push(t, values);
+  }
+  if (jointGrid.length > 500) jointGrid = jointGrid.slice(-500);
 }
 
 function refreshNodeSelect() {

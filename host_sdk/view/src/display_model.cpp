@@ -73,14 +73,17 @@ void DisplayModel::OnOrientation(const host::OrientationSample& aSample) {
   node.timeS = static_cast<double>(aSample.header.networkTimeUs) * 1e-6;
   mChangedSinceFrame = true;
   const int64_t sinceLastPoint = aSample.header.networkTimeUs - node.lastSeriesUs;
-  if (node.haveSeriesPoint && sinceLastPoint >= 0 && sinceLastPoint < mSettings.seriesIntervalUs) {
+  // A tenth of slack, so a 50 Hz stream whose period is a hair under 20 ms
+  // keeps every sample instead of every other one.
+  const int64_t minimumGapUs = mSettings.seriesIntervalUs - mSettings.seriesIntervalUs / 10;
+  if (node.haveSeriesPoint && sinceLastPoint >= 0 && sinceLastPoint < minimumGapUs) {
     return;  // decimated; a time that went back (a seek) starts a new series
   }
   node.haveSeriesPoint = true;
   node.lastSeriesUs = aSample.header.networkTimeUs;
   node.series.push_back({node.timeS, static_cast<float>(aSample.euler.roll * host::kRadToDeg),
                          static_cast<float>(aSample.euler.pitch * host::kRadToDeg),
-                         static_cast<float>(aSample.euler.yaw * host::kRadToDeg)});
+                         static_cast<float>(aSample.euler.yaw * host::kRadToDeg), aSample.quaternion});
   if (node.series.size() > mSettings.maxSeriesPoints) {
     node.series.pop_front();
   }
@@ -196,6 +199,10 @@ std::string DisplayModel::TakeFrame() {
           .Number(point.roll, 2)
           .Number(point.pitch, 2)
           .Number(point.yaw, 2)
+          .Number(point.quaternion.w, 4)
+          .Number(point.quaternion.x, 4)
+          .Number(point.quaternion.y, 4)
+          .Number(point.quaternion.z, 4)
           .EndArray();
     }
     json.EndArray();

@@ -66,6 +66,7 @@ class DisplayModel {
   struct SeriesPoint {
     double timeS;
     float roll, pitch, yaw;  // degrees
+    host::Quaternion quaternion;  // for joint angles from time-aligned pairs in the page
   };
   struct NodeView {
     DisplayNodeExtras extras;
