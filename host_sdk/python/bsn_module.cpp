@@ -15,6 +15,7 @@
 #include "bsn/host/stream.hpp"
 #include "bsn/host/synthetic_stream.hpp"
 #include "bsn/host/transport.hpp"
+#include "bsn/sim/serve/sim_transport.hpp"
 
 namespace py = pybind11;
 using namespace bsn::host;
@@ -210,6 +211,7 @@ class PyStream {
 
 PYBIND11_MODULE(bsn, m) {
   m.doc() = "BSN host SDK: decode body-sensor-network streams and recordings";
+  bsn::sim::RegisterSimTransport();  // sim:SCENARIO URIs, as in the bsn CLI
   py::register_exception<UriError>(m, "UriError", PyExc_ValueError);
   py::register_exception<TransportError>(m, "TransportError", PyExc_OSError);
   py::register_exception<RecordingError>(m, "RecordingError", PyExc_OSError);

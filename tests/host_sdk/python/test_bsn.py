@@ -220,3 +220,17 @@ def _chunks(path):
             break
         yield data[offset + 10:offset + 10 + length]
         offset += 12 + length
+
+
+def test_sim_uri_streams_the_simulated_body():
+    """sim: URIs are registered at import: the lower-body-7 network decoded
+    from the simulator, as fast as it runs."""
+    labels = set()
+    samples = 0
+    with bsn.open("sim:lower-body-7?realtime=0&seconds=3") as stream:
+        for event in stream:
+            if event["type"] == "orientation" and not event["lost"]:
+                samples += 1
+                labels.add(event["short_addr"])
+    assert len(labels) == 7
+    assert samples > 7 * 50  # 7 nodes at 100 Hz: at least 0.5 s each after joining
