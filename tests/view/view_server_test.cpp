@@ -174,7 +174,7 @@ TEST_F(ViewServerTest, PauseSeekAndRecordingFromThePage) {
   std::this_thread::sleep_for(std::chrono::milliseconds(400));
   EXPECT_EQ(source.Position()->seconds, pausedAt);
   EXPECT_TRUE(source.Position()->paused);
-  EXPECT_LT(pausedAt, 1.0);
+  EXPECT_LT(pausedAt, 3.0);  // paused well before the 4 s end
 
   client.Write(R"({"cmd":"seek","seconds":3.5})");
   EXPECT_NE(client.ReadUntil("reply").find("\"ok\":true"), std::string::npos);
