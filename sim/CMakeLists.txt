@@ -14,6 +14,7 @@ add_library(bsn_sim STATIC
   src/run_summary.cpp
   src/star_network.cpp
   src/range_test.cpp
+  src/plain_mac_security.cpp
   src/body/gait_profile.cpp
   src/body/body_model.cpp
   src/body/motion_script.cpp
@@ -21,7 +22,7 @@ add_library(bsn_sim STATIC
   src/body/body_scenario.cpp
 )
 target_include_directories(bsn_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(bsn_sim PUBLIC bsn_mac bsn_stack_sim bsn_node PRIVATE tomlplusplus::tomlplusplus bsn_warnings)
+target_link_libraries(bsn_sim PUBLIC bsn_mac bsn_mac_security bsn_stack_sim bsn_node PRIVATE tomlplusplus::tomlplusplus bsn_warnings)
 
 # bsn_sim_body: the whole body network (coordinator + MARG nodes on the
 # walking body model, decoded by host_sdk); host only.

@@ -4,12 +4,15 @@
 #include <cstdio>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include "bsn/mac/mac.hpp"
 #include "bsn/phy/error_model.hpp"
 #include "bsn/phy/medium.hpp"
 #include "bsn/phy/sim_radio.hpp"
 #include "bsn/sim/channel_setup.hpp"
+#include "bsn/sim/plain_mac_security.hpp"
+#include "bsn/sim/run_summary.hpp"
 #include "bsn/stack/virtual_scheduler.hpp"
 
 namespace bsn::sim {
@@ -42,8 +45,11 @@ struct Receiver : MacUpper {
 // attempt is about to go on the air.
 class Sender : public MacUpper, public MacTraceObserver {
  public:
-  Sender(Scheduler& aScheduler, int aFrames, int aPayload)
-      : mTimer(aScheduler, &Timer::Member<Sender, &Sender::Send>, this), mFrames(aFrames), mPayload(aPayload) {}
+  Sender(Scheduler& aScheduler, int aFrames, int aPayload, const McpsSecurity& aSecurity)
+      : mTimer(aScheduler, &Timer::Member<Sender, &Sender::Send>, this),
+        mFrames(aFrames),
+        mPayload(aPayload),
+        mSecurity(aSecurity) {}
   void SetMac(Mac* aMac) { mMac = aMac; }
   void Begin() { mTimer.StartIn(kGapUs); }
 
@@ -70,6 +76,7 @@ class Sender : public MacUpper, public MacTraceObserver {
     request.msdu = ByteView(msdu, static_cast<size_t>(mPayload));
     request.msduHandle = static_cast<uint8_t>(counter);
     request.ackTx = true;
+    request.security = mSecurity;
     ++mSent;
     if (mMac->McpsDataRequest(request) != Status::kSuccess && mSent < mFrames) mTimer.StartIn(kGapUs);
   }
@@ -78,6 +85,7 @@ class Sender : public MacUpper, public MacTraceObserver {
   Mac* mMac = nullptr;
   int mFrames;
   int mPayload;
+  McpsSecurity mSecurity;
   int mSent = 0;
   uint8_t mAttempt = 0;
   uint64_t mRetries = 0;
@@ -138,22 +146,40 @@ double AnalyticalPer(double aRxPowerDbm, double aSnrDb, int aPsduLength, double 
   return phy::PacketErrorRate(aSnrDb, static_cast<uint16_t>(aPsduLength));
 }
 
+int RangePsduLength(int aPayload, SecurityLevel aLevel) {
+  return aPayload + kMacOverhead + SecurityOverheadOctets(aLevel);
+}
+
 RangePoint RunRangePoint(const RangeTestConfig& aConfig, double aDistanceM) {
+  if (aConfig.payload < 4 || aConfig.payload > MaxPlainMacPayload(aConfig.security)) {
+    throw std::invalid_argument("payload must be 4.." + std::to_string(MaxPlainMacPayload(aConfig.security)) +
+                                " octets at security " + SecurityLevelName(aConfig.security) + " (got " +
+                                std::to_string(aConfig.payload) + ")");
+  }
   VirtualScheduler scheduler(aConfig.seed);
   phy::Medium medium(scheduler, aConfig.seed);
   medium.SetPropagationModel(CreateChannelModel(aConfig.channel, aConfig.seed));
   const phy::SimRadioConfig radioConfig = MakeRadioConfig(aConfig.channel, aConfig.radioChannel, aConfig.txPowerDbm);
 
+  constexpr ExtendedAddress kCoordinatorExt = 0x00124b0000c00000ULL;
+  constexpr ExtendedAddress kDeviceExt = 0x00124b0000c00001ULL;
+  // Declared before the Macs that hold their hooks.
+  PlainMacSecurity coordinatorSecurity(aConfig.security);
+  PlainMacSecurity deviceSecurity(aConfig.security);
+  coordinatorSecurity.AddPeer(kDeviceExt, 0x0001, kPanId);
+  deviceSecurity.AddPeer(kCoordinatorExt, 0x0000, kPanId);
   Receiver receiver;
   receiver.seen.assign(static_cast<size_t>(aConfig.frames), false);
   phy::SimRadio coordinatorRadio(medium, phy::Position{0, 0, 0}, radioConfig);
-  Mac coordinator(scheduler, coordinatorRadio, scheduler.CreateRng(1), 0x00124b0000c00000ULL, receiver);
+  Mac coordinator(scheduler, coordinatorRadio, scheduler.CreateRng(1), kCoordinatorExt, receiver);
+  coordinatorSecurity.Attach(coordinator);
   (void)coordinator.MlmeSet(PibAttribute::kShortAddress, 0x0000);
   (void)coordinator.MlmeStartRequest(kPanId, static_cast<uint8_t>(aConfig.radioChannel));
 
-  Sender sender(scheduler, aConfig.frames, aConfig.payload);
+  Sender sender(scheduler, aConfig.frames, aConfig.payload, deviceSecurity.RequestSecurity());
   phy::SimRadio deviceRadio(medium, phy::Position{aDistanceM, 0, 0}, radioConfig);
-  Mac device(scheduler, deviceRadio, scheduler.CreateRng(2), 0x00124b0000c00001ULL, sender);
+  Mac device(scheduler, deviceRadio, scheduler.CreateRng(2), kDeviceExt, sender);
+  deviceSecurity.Attach(device);
   (void)device.MlmeSet(PibAttribute::kPanId, kPanId);
   (void)device.MlmeSet(PibAttribute::kShortAddress, 0x0001);
   (void)device.MlmeSet(PibAttribute::kRxOnWhenIdle, 1);
@@ -171,12 +197,17 @@ RangePoint RunRangePoint(const RangeTestConfig& aConfig, double aDistanceM) {
   point.distanceM = aDistanceM;
   point.txPowerDbm = aConfig.txPowerDbm;
   point.payloadBytes = aConfig.payload;
+  point.psduBytes = RangePsduLength(aConfig.payload, aConfig.security);
+  point.security = SecurityLevelName(aConfig.security);
+  point.securityRejected = coordinator.Counters().rxSecurityFailures - coordinator.Counters().rxReplays;
+  point.counterRejected = coordinator.Counters().rxReplays;
+  point.micFailures = coordinatorSecurity.Counters().securityError;
   point.frames = aConfig.frames;
   const double loss = medium.PathLossDb(deviceRadio.NodeId(), coordinatorRadio.NodeId(),
                                         static_cast<uint8_t>(aConfig.radioChannel));
   const double rxPower = aConfig.txPowerDbm - loss;
   point.snrDb = rxPower - coordinatorRadio.NoiseFloorDbm();
-  point.analyticalPer = AnalyticalPer(rxPower, point.snrDb, aConfig.payload + kMacOverhead,
+  point.analyticalPer = AnalyticalPer(rxPower, point.snrDb, point.psduBytes,
                                       radioConfig.sensitivityDbm, radioConfig.minShrSinrDb);
   point.firstAttempts = meter.FirstAttempts();
   point.perFirstAttempt = meter.FirstAttempts() ? 1.0 - static_cast<double>(meter.FirstGood()) /
@@ -213,7 +244,9 @@ std::string FormatRangeJson(const std::vector<RangePoint>& aPoints) {
   for (size_t i = 0; i < aPoints.size(); ++i) {
     const RangePoint& p = aPoints[i];
     out << (i ? "," : "") << "{\"distance_m\":" << Number(p.distanceM) << ",\"tx_power_dbm\":" << p.txPowerDbm
-        << ",\"payload_bytes\":" << p.payloadBytes << ",\"frames\":" << p.frames << ",\"rssi_dbm\":" << Number(p.rssiDbm)
+        << ",\"payload_bytes\":" << p.payloadBytes << ",\"psdu_bytes\":" << p.psduBytes
+        << ",\"security\":" << JsonString(p.security) << ",\"security_rejected\":" << p.securityRejected
+        << ",\"mic_failures\":" << p.micFailures << ",\"counter_rejected\":" << p.counterRejected << ",\"frames\":" << p.frames << ",\"rssi_dbm\":" << Number(p.rssiDbm)
         << ",\"snr_db\":" << Number(p.snrDb) << ",\"lqi\":" << Number(p.lqi)
         << ",\"per_first_attempt\":" << Number(p.perFirstAttempt)
         << ",\"delivery_after_retries\":" << Number(p.deliveryAfterRetries)
@@ -225,10 +258,11 @@ std::string FormatRangeJson(const std::vector<RangePoint>& aPoints) {
 
 std::string FormatRangeCsv(const std::vector<RangePoint>& aPoints) {
   std::ostringstream out;
-  out << "distance_m,tx_power_dbm,payload_bytes,frames,rssi_dbm,snr_db,lqi,per_first_attempt,delivery_after_retries,"
+  out << "distance_m,tx_power_dbm,payload_bytes,psdu_bytes,security,frames,rssi_dbm,snr_db,lqi,per_first_attempt,delivery_after_retries,"
          "mean_retries,analytical_per\n";
   for (const RangePoint& p : aPoints) {
-    out << Number(p.distanceM) << "," << p.txPowerDbm << "," << p.payloadBytes << "," << p.frames << ","
+    out << Number(p.distanceM) << "," << p.txPowerDbm << "," << p.payloadBytes << "," << p.psduBytes << ","
+        << p.security << "," << p.frames << ","
         << Number(p.rssiDbm) << "," << Number(p.snrDb) << "," << Number(p.lqi) << "," << Number(p.perFirstAttempt)
         << "," << Number(p.deliveryAfterRetries) << "," << Number(p.meanRetries) << "," << Number(p.analyticalPer)
         << "\n";

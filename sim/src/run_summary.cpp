@@ -58,6 +58,11 @@ std::string FormatSummaryText(const RunSummary& aSummary) {
                 static_cast<unsigned long long>(n.airFrames), n.simSeconds, n.wallSeconds,
                 n.wallSeconds > 0 ? n.simSeconds / n.wallSeconds : 0.0);
   out << line;
+  if (!n.security.empty()) {
+    out << "security " << n.security << ": " << n.securityRejected << " received frames rejected (" << n.micFailures
+        << " MIC failures), "
+        << n.counterRejected << " repeated frame counters (retransmissions after a lost ACK)\n";
+  }
   return out.str();
 }
 
@@ -80,7 +85,13 @@ std::string FormatSummaryJson(const RunSummary& aSummary) {
       << ",\"latency_p99_ms\":" << JsonNumber(n.latencyP99Ms)
       << ",\"channel_utilisation\":" << JsonNumber(n.channelUtilisation) << ",\"air_frames\":" << n.airFrames
       << ",\"sim_seconds\":" << JsonNumber(n.simSeconds) << ",\"wall_seconds\":" << JsonNumber(n.wallSeconds)
-      << ",\"trace_hash\":\"" << std::hex << n.traceHash << std::dec << "\"}}";
+      << ",\"trace_hash\":\"" << std::hex << n.traceHash << std::dec << "\"";
+  if (!n.security.empty()) {
+    out << ",\"security\":" << JsonString(n.security) << ",\"security_rejected\":" << n.securityRejected
+        << ",\"mic_failures\":" << n.micFailures
+        << ",\"counter_rejected\":" << n.counterRejected;
+  }
+  out << "}}";
   return out.str();
 }
 

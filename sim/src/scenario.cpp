@@ -12,7 +12,9 @@
 
 #include <toml++/toml.h>
 
+#include "bsn/mac/security/security_config.hpp"
 #include "bsn/sim/body/body_model.hpp"
+#include "bsn/sim/plain_mac_security.hpp"
 
 namespace bsn::sim {
 
@@ -444,6 +446,27 @@ void ReadBody(TableReader& aTop, const Context& aContext, Scenario& aScenario) {
     reader.Finish();
   }
 }
+
+// A secured frame carries 6 + MIC octets more (7.6.2), so the payload
+// limit drops; the coordinator's device table (macDeviceTableEntries)
+// bounds how many secured nodes it accepts frames from.
+void CheckStarSecurity(const Context& aContext, const toml::table& aRoot, const StarConfig& aStar) {
+  mac::SecurityLevel level = mac::SecurityLevel::kNone;
+  if (!ParseSecurityLevelName(aStar.security, level) || level == mac::SecurityLevel::kNone) return;
+  const int maxPayload = MaxPlainMacPayload(level);
+  if (aStar.payload > maxPayload) {
+    Fail(aContext, "payload", aRoot.get("payload"),
+         std::to_string(aStar.payload) + " octets do not fit a secured frame: at most " + std::to_string(maxPayload) +
+             " with security = \"" + aStar.security + "\" (" + std::to_string(SecurityOverheadOctets(level)) +
+             " octets of auxiliary header and MIC), or set security = \"none\"");
+  }
+  if (aStar.nodes > mac::kMaxDeviceDescriptors) {
+    Fail(aContext, "nodes", aRoot.get("nodes"),
+         std::to_string(aStar.nodes) + " secured nodes exceed the coordinator's device table (" +
+             std::to_string(mac::kMaxDeviceDescriptors) + " entries); at most that many, or set security = \"none\"");
+  }
+}
+
 }  // namespace
 
 Scenario ParseScenario(const std::string& aText, const std::string& aSourceName,
@@ -485,6 +508,8 @@ Scenario ParseScenario(const std::string& aText, const std::string& aSourceName,
   top.Integer("tx_power_dbm", -30, 10, scenario.star.txPowerDbm);
   top.Bool("rx_off_when_idle", scenario.star.rxOffWhenIdle);
   top.Number("crystal_ppm", 0.0, 1000.0, scenario.star.crystalPpm);
+  top.Choice("security", SecurityLevelNames(), scenario.star.security);
+  CheckStarSecurity(context, root, scenario.star);
   if (const toml::table* table = top.Table("channel_model")) {
     TableReader reader(*table, "channel_model", context);
     ReadChannelModel(reader, scenario.channel);

@@ -18,6 +18,7 @@
 #include "bsn/phy/trace_hasher.hpp"
 #include "bsn/sim/air_monitor.hpp"
 #include "bsn/sim/channel_setup.hpp"
+#include "bsn/sim/plain_mac_security.hpp"
 #include "bsn/stack/virtual_scheduler.hpp"
 
 namespace bsn::sim {
@@ -52,14 +53,18 @@ struct DeviceState {
 class Device : public MacUpper {
  public:
   Device(VirtualScheduler& aScheduler, phy::Medium& aMedium, const phy::Position& aPosition,
-         const phy::SimRadioConfig& aRadio, size_t aIndex, const StarConfig& aConfig, TimeUs aPeriod)
+         const phy::SimRadioConfig& aRadio, size_t aIndex, const StarConfig& aConfig, TimeUs aPeriod,
+         SecurityLevel aSecurity)
       : mScheduler(aScheduler),
         mRadio(aMedium, aPosition, aRadio),
+        mSecurity(aSecurity),
         mMac(aScheduler, mRadio, aScheduler.CreateRng(kDeviceMacStreamBase + aIndex), kExtendedBase + 1 + aIndex, *this),
         mTimer(aScheduler, &Timer::Member<Device, &Device::Send>, this),
         mIndex(aIndex),
         mConfig(aConfig),
         mPeriod(aPeriod) {
+    mSecurity.Attach(mMac);
+    mSecurity.AddPeer(kExtendedBase, kCoordinatorAddress, kPanId);
     Configure();
   }
 
@@ -95,6 +100,7 @@ class Device : public MacUpper {
 
   DeviceState& State() { return mState; }
   const Mac& GetMac() const { return mMac; }
+  const PlainMacSecurity& Security() const { return mSecurity; }
   uint32_t NodeId() const { return mRadio.NodeId(); }
 
  private:
@@ -116,11 +122,13 @@ class Device : public MacUpper {
     request.msdu = ByteView(msdu, static_cast<size_t>(mConfig.payload));
     request.msduHandle = static_cast<uint8_t>(counter);
     request.ackTx = true;
+    request.security = mSecurity.RequestSecurity();
     if (mMac.McpsDataRequest(request) != Status::kSuccess) ++mState.queueFull;
   }
 
   VirtualScheduler& mScheduler;
   phy::SimRadio mRadio;
+  PlainMacSecurity mSecurity;  // before mMac: the Mac holds its hook
   Mac mMac;
   Timer mTimer;
   size_t mIndex;
@@ -133,12 +141,18 @@ class Device : public MacUpper {
 
 class Coordinator : public MacUpper {
  public:
-  Coordinator(VirtualScheduler& aScheduler, phy::Medium& aMedium, const Scenario& aScenario)
+  Coordinator(VirtualScheduler& aScheduler, phy::Medium& aMedium, const Scenario& aScenario, SecurityLevel aSecurity)
       : mRadio(aMedium, ToPosition(aScenario.coordinator.position),
                MakeRadioConfig(aScenario.channel, aScenario.coordinator.channel, aScenario.coordinator.txPowerDbm)),
+        mSecurity(aSecurity),
         mMac(aScheduler, mRadio, aScheduler.CreateRng(kCoordinatorMacStream), kExtendedBase, *this),
         mScheduler(aScheduler),
         mChannel(static_cast<uint8_t>(aScenario.coordinator.channel)) {
+    mSecurity.Attach(mMac);
+    // Device i has extended address kExtendedBase + 1 + i and short i + 1.
+    for (int i = 0; i < aScenario.star.nodes; ++i) {
+      mSecurity.AddPeer(kExtendedBase + 1 + static_cast<uint64_t>(i), static_cast<ShortAddress>(i + 1), kPanId);
+    }
     Start();
   }
 
@@ -174,9 +188,12 @@ class Coordinator : public MacUpper {
   }
 
   uint32_t NodeId() const { return mRadio.NodeId(); }
+  const Mac& GetMac() const { return mMac; }
+  const PlainMacSecurity& Security() const { return mSecurity; }
 
  private:
   phy::SimRadio mRadio;
+  PlainMacSecurity mSecurity;  // before mMac: the Mac holds its hook
   Mac mMac;
   VirtualScheduler& mScheduler;
   uint8_t mChannel;
@@ -196,6 +213,14 @@ RunSummary RunStar(const Scenario& aScenario, const RunOptions& aOptions) {
   if (aScenario.kind != "star") throw ScenarioError("scenario kind '" + aScenario.kind + "' cannot run yet");
   const auto wallStart = std::chrono::steady_clock::now();
   const StarConfig& star = aScenario.star;
+  SecurityLevel security = SecurityLevel::kNone;
+  if (!ParseSecurityLevelName(star.security, security)) {
+    throw ScenarioError("security '" + star.security + "' is not a level this run knows");
+  }
+  if (star.payload > MaxPlainMacPayload(security)) {
+    throw ScenarioError("payload " + std::to_string(star.payload) + " does not fit a frame at security " +
+                        star.security + " (at most " + std::to_string(MaxPlainMacPayload(security)) + ")");
+  }
   VirtualScheduler scheduler(aScenario.seed);
   phy::Medium medium(scheduler, aScenario.seed);
   medium.SetPropagationModel(CreateChannelModel(aScenario.channel, aScenario.seed));
@@ -209,7 +234,7 @@ RunSummary RunStar(const Scenario& aScenario, const RunOptions& aOptions) {
     if (!sniffer->Ok()) throw std::runtime_error("cannot write pcap '" + aOptions.pcapPath + "'");
   }
 
-  Coordinator coordinator(scheduler, medium, aScenario);
+  Coordinator coordinator(scheduler, medium, aScenario, security);
   std::vector<std::unique_ptr<Device>> devices;
   coordinator.SetDevices(&devices);
   Rng placement = scheduler.CreateRng(kPlacementStream);
@@ -225,7 +250,7 @@ RunSummary RunStar(const Scenario& aScenario, const RunOptions& aOptions) {
     devices.push_back(std::make_unique<Device>(
         scheduler, medium, position,
         MakeRadioConfig(aScenario.channel, aScenario.coordinator.channel, star.txPowerDbm), static_cast<size_t>(i),
-        star, std::max<TimeUs>(period, 1)));
+        star, std::max<TimeUs>(period, 1), security));
     devices.back()->StartAt(static_cast<TimeUs>(placement.Uniform(static_cast<uint32_t>(nominalPeriod))));
   }
 
@@ -303,6 +328,13 @@ RunSummary RunStar(const Scenario& aScenario, const RunOptions& aOptions) {
     summary.nodes.push_back(node);
   }
   NetworkSummary& network = summary.network;
+  network.security = star.security;
+  // Every frame the coordinator's incoming security procedure refused (or,
+  // in clear, a secured frame it has no key for); MIC failures among them.
+  const MacCounters& macCounters = coordinator.GetMac().Counters();
+  network.securityRejected = macCounters.rxSecurityFailures - macCounters.rxReplays;
+  network.counterRejected = macCounters.rxReplays;
+  network.micFailures = coordinator.Security().Counters().securityError;
   network.deliveryRatio = network.framesSent
                               ? static_cast<double>(network.framesDelivered) / static_cast<double>(network.framesSent)
                               : 0.0;

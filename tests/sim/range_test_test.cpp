@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "bsn/phy/error_model.hpp"
 #include "bsn/sim/range_test.hpp"
@@ -64,6 +65,53 @@ TEST(RangeTestTest, RetriesRecoverALossyLinkAndNothingFarAway) {
   EXPECT_NE(FormatRangeJson({far}).find("\"rssi_dbm\":null"), std::string::npos);
 }
 
+TEST(RangeTestTest, SecuredFramesAreLongerAndLoseMoreThanClearOnes) {
+  // ENC-MIC-32 adds 6 octets of auxiliary header and a 4-octet MIC: a
+  // 20-octet payload goes out as a 41-octet PSDU instead of 31, so at the
+  // same SNR the secured link's PER is 1 - (1 - BER)^328 against ^248.
+  RangeTestConfig config;
+  config.frames = 2000;
+  config.channel.sensitivityDbm = -115.0;
+  const RangePoint secured = RunRangePoint(config, 110.0);
+  config.security = mac::SecurityLevel::kNone;
+  const RangePoint clear = RunRangePoint(config, 110.0);
+  EXPECT_EQ(secured.psduBytes, 41);
+  EXPECT_EQ(clear.psduBytes, 31);
+  EXPECT_EQ(secured.security, "enc-mic-32");
+  EXPECT_EQ(clear.security, "none");
+  const double ber = phy::OqpskBitErrorRateDb(secured.snrDb);
+  EXPECT_NEAR(secured.analyticalPer, 1.0 - std::pow(1.0 - ber, 8 * 41), 1e-9);
+  EXPECT_NEAR(clear.analyticalPer, 1.0 - std::pow(1.0 - ber, 8 * 31), 1e-9);
+  for (const RangePoint* point : {&secured, &clear}) {
+    const double p = point->analyticalPer;
+    const double n = static_cast<double>(point->firstAttempts);
+    EXPECT_NEAR(point->perFirstAttempt, p, 3.29 * std::sqrt(p * (1.0 - p) / n) + 1.0 / n) << point->security;
+  }
+  EXPECT_GT(secured.perFirstAttempt, clear.perFirstAttempt + 0.05);
+  // Frames with bit errors fail the FCS before security sees them: no
+  // MIC failure and no rejection on a link with only noise.
+  EXPECT_EQ(secured.micFailures, 0u);
+  EXPECT_EQ(secured.securityRejected, 0u);
+  // A retransmission after a lost ACK repeats its frame counter: refused
+  // as COUNTER_ERROR, and the sample is not lost (it arrived the first time).
+  EXPECT_GT(secured.counterRejected, 0u);
+  EXPECT_GT(secured.deliveryAfterRetries, 0.8);
+}
+
+TEST(RangeTestTest, PayloadMustFitTheSecuredFrame) {
+  RangeTestConfig config;
+  config.frames = 5;
+  config.payload = 107;  // 116 - 10 = 106 at ENC-MIC-32
+  EXPECT_THROW(RunRangePoint(config, 10.0), std::invalid_argument);
+  config.payload = 106;
+  const RangePoint fits = RunRangePoint(config, 10.0);
+  EXPECT_EQ(fits.psduBytes, 127);
+  EXPECT_DOUBLE_EQ(fits.deliveryAfterRetries, 1.0);
+  config.payload = 116;
+  config.security = mac::SecurityLevel::kNone;
+  EXPECT_DOUBLE_EQ(RunRangePoint(config, 10.0).deliveryAfterRetries, 1.0);
+}
+
 TEST(RangeTestTest, DistanceRangeParsing) {
   EXPECT_EQ(ParseDistanceRange("10:30:10"), (std::vector<double>{10, 20, 30}));
   EXPECT_EQ(ParseDistanceRange("5"), (std::vector<double>{5}));
@@ -77,7 +125,8 @@ TEST(RangeTestTest, JsonHasTheIssueKeys) {
   config.frames = 10;
   const std::string json = FormatRangeJson({RunRangePoint(config, 20.0)});
   for (const char* key : {"distance_m", "tx_power_dbm", "payload_bytes", "frames", "rssi_dbm", "snr_db", "lqi",
-                          "per_first_attempt", "delivery_after_retries", "mean_retries", "analytical_per"}) {
+                          "per_first_attempt", "delivery_after_retries", "mean_retries", "analytical_per", "psdu_bytes",
+                          "security", "security_rejected", "mic_failures", "counter_rejected"}) {
     EXPECT_NE(json.find(std::string("\"") + key + "\":"), std::string::npos) << key;
   }
 }

@@ -3,10 +3,12 @@
 // cost what they should.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <vector>
 
 #include "bsn/sim/scenario.hpp"
 #include "bsn/sim/star_network.hpp"
@@ -31,8 +33,9 @@ TEST(StarNetworkTest, LightLoadAtFiveMetresDeliversEverything) {
   EXPECT_LT(summary.network.latencyMeanMs, 10.0);
   // RSSI = 0 dBm - (46.68 + 30 log10 5) = -67.6 dBm.
   for (const NodeSummary& node : summary.nodes) EXPECT_NEAR(node.rssiDbm, -67.6, 1.0) << node.label;
-  // Airtime: 80 frames/s x (31 + 6) octets x 32 us + 80 ACKs x (5 + 6) x 32 us = 12.3 %.
-  EXPECT_NEAR(summary.network.channelUtilisation, 0.1229, 0.01);
+  // Airtime: 80 frames/s x (41 + 6) octets x 32 us + 80 ACKs x (5 + 6) x 32 us = 14.8 %
+  // (a 31-octet PSDU in clear, + 10 octets of ENC-MIC-32).
+  EXPECT_NEAR(summary.network.channelUtilisation, 0.1485, 0.01);
 }
 
 TEST(StarNetworkTest, HeavyLoadLosesFramesToContention) {
@@ -101,13 +104,95 @@ TEST(StarNetworkTest, WifiInterfererOnTheChannelCausesLoss) {
   EXPECT_LT(interfered.network.deliveryRatio, clean.network.deliveryRatio - 0.05);
 }
 
+// The data frames of a LINKTYPE 195 capture (PSDU with FCS per record).
+std::vector<std::string> DataFrames(const std::string& aPcap) {
+  std::vector<std::string> frames;
+  for (size_t at = 24; at + 16 <= aPcap.size();) {
+    const auto* header = reinterpret_cast<const uint8_t*>(aPcap.data() + at);
+    const size_t length = header[8] | (header[9] << 8) | (header[10] << 16) | (static_cast<size_t>(header[11]) << 24);
+    const std::string psdu = aPcap.substr(at + 16, length);
+    at += 16 + length;
+    if (psdu.size() > 5 && (psdu[0] & 0x07) == 1) frames.push_back(psdu);  // frame type data
+  }
+  return frames;
+}
+
+TEST(StarNetworkTest, SecuredByDefaultNothingInClearOnTheAir) {
+  const std::string path = testing::TempDir() + "star_secured.pcap";
+  RunOptions options;
+  options.pcapPath = path;
+  const RunSummary summary = RunStar(LoadScenario("star", {"duration=1", "nodes=3"}), options);
+  EXPECT_EQ(summary.network.security, "enc-mic-32");
+  EXPECT_GE(summary.network.deliveryRatio, 0.99);
+  EXPECT_EQ(summary.network.securityRejected, 0u);
+  EXPECT_EQ(summary.network.micFailures, 0u);
+  const std::vector<std::string> frames = DataFrames(ReadFile(path));
+  std::remove(path.c_str());
+  ASSERT_GE(frames.size(), 30u);
+  size_t zeros = 0;
+  for (const std::string& psdu : frames) {
+    // FC bit 3 security enabled, frame version 1 (2006) in bits 12-13
+    // (802.15.4-2006 7.2.1.1); MHR 9 octets, then the auxiliary header:
+    // security control 0x0d (level 5 ENC-MIC-32, key id mode 1, 7.6.2.2),
+    // frame counter (4), key index 1; 20-octet payload + MIC 4 + FCS 2.
+    ASSERT_EQ(psdu.size(), 9u + 6u + 20u + 4u + 2u);
+    EXPECT_EQ(psdu[0] & 0x08, 0x08);
+    EXPECT_EQ((psdu[1] >> 4) & 0x03, 1);
+    EXPECT_EQ(static_cast<uint8_t>(psdu[9]), 0x0d);
+    EXPECT_EQ(static_cast<uint8_t>(psdu[14]), 1);
+    // The plaintext is a 4-octet counter and 16 zero octets; encrypted,
+    // about 1 octet in 256 is zero.
+    zeros += static_cast<size_t>(std::count(psdu.begin() + 15, psdu.begin() + 35, '\0'));
+  }
+  EXPECT_LT(zeros, frames.size()) << "plaintext zeros on the air";
+}
+
+TEST(StarNetworkTest, SecurityNoneSendsInClear) {
+  const std::string path = testing::TempDir() + "star_clear.pcap";
+  RunOptions options;
+  options.pcapPath = path;
+  const RunSummary summary = RunStar(LoadScenario("star", {"duration=1", "nodes=3", "security=none"}), options);
+  EXPECT_EQ(summary.network.security, "none");
+  EXPECT_GE(summary.network.deliveryRatio, 0.99);
+  const std::vector<std::string> frames = DataFrames(ReadFile(path));
+  std::remove(path.c_str());
+  ASSERT_GE(frames.size(), 30u);
+  for (const std::string& psdu : frames) {
+    ASSERT_EQ(psdu.size(), 9u + 20u + 2u);
+    EXPECT_EQ(psdu[0] & 0x08, 0);
+    EXPECT_EQ(psdu.substr(13, 16), std::string(16, '\0'));  // counter, then the zero fill
+  }
+}
+
+TEST(StarNetworkTest, PayloadAndNodesAreCheckedAgainstTheSecuredLimits) {
+  const auto errorOf = [](const std::vector<std::string>& aOverrides) {
+    try {
+      LoadScenario("star", aOverrides);
+    } catch (const ScenarioError& error) {
+      return std::string(error.what());
+    }
+    return std::string();
+  };
+  const std::string payload = errorOf({"payload=107"});
+  EXPECT_NE(payload.find("--set payload=107"), std::string::npos) << payload;
+  EXPECT_NE(payload.find("at most 106"), std::string::npos) << payload;
+  EXPECT_EQ(errorOf({"payload=106"}), "");
+  EXPECT_EQ(errorOf({"payload=116", "security=none"}), "");
+  EXPECT_NE(errorOf({"payload=103", "security=enc-mic-64"}).find("at most 102"), std::string::npos);
+  EXPECT_NE(errorOf({"nodes=33"}).find("device table"), std::string::npos);
+  EXPECT_EQ(errorOf({"nodes=33", "security=none"}), "");
+  const std::string level = errorOf({"security=enc"});
+  EXPECT_NE(level.find("enc-mic-32"), std::string::npos) << level;
+}
+
 TEST(StarNetworkTest, JsonHasTheDocumentedKeys) {
   const RunSummary summary = RunStar(LoadScenario("star", {"duration=1", "nodes=2"}));
   const std::string json = FormatSummaryJson(summary);
   for (const char* key : {"\"nodes\":[", "\"network\":{", "\"label\":\"node1\"", "\"delivered_pct\"",
                           "\"lost_samples\"", "\"latency_p50_ms\"", "\"latency_p99_ms\"", "\"rssi_dbm\"", "\"lqi\"",
                           "\"frames_sent\"", "\"frames_delivered\"", "\"delivery_ratio\"", "\"latency_mean_ms\"",
-                          "\"channel_utilisation\"", "\"sim_seconds\"", "\"wall_seconds\""}) {
+                          "\"channel_utilisation\"", "\"sim_seconds\"", "\"wall_seconds\"", "\"security\":\"enc-mic-32\"",
+                          "\"security_rejected\":0", "\"mic_failures\":0"}) {
     EXPECT_NE(json.find(key), std::string::npos) << key;
   }
 }

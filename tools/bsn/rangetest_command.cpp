@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bsn/commands.hpp"
+#include "bsn/sim/plain_mac_security.hpp"
 #include "bsn/sim/range_test.hpp"
 
 namespace bsn::tools {
@@ -21,6 +22,7 @@ struct RangeOptions {
   std::string distance = "10:150:10";
   int txPower = 0;
   int payload = 20;
+  std::string security = sim::kDefaultSecurityName;
   int frames = 1000;
   int channel = 11;
   std::string model = "log-distance-fixed";
@@ -87,8 +89,18 @@ void Run(const RangeOptions& aOptions) {
     throw CommandError{2, error.what()};
   }
   if (aOptions.txPower < -30 || aOptions.txPower > 10) throw CommandError{2, "--tx-power must be -30..10 dBm"};
-  if (aOptions.payload < 4 || aOptions.payload > 116) {
-    throw CommandError{2, "--payload must be 4..116 octets (4-octet counter; 127 - 11 octets of header and FCS)"};
+  mac::SecurityLevel security = mac::SecurityLevel::kNone;
+  if (!sim::ParseSecurityLevelName(aOptions.security, security)) {
+    std::string names;
+    for (const std::string& name : sim::SecurityLevelNames()) names += (names.empty() ? "" : ", ") + name;
+    throw CommandError{2, "--security must be one of " + names + " (got '" + aOptions.security + "')"};
+  }
+  const int maxPayload = sim::MaxPlainMacPayload(security);
+  if (aOptions.payload < 4 || aOptions.payload > maxPayload) {
+    throw CommandError{2, "--payload must be 4.." + std::to_string(maxPayload) + " octets at --security " +
+                              aOptions.security + " (4-octet counter; 127 - 11 octets of header and FCS - " +
+                              std::to_string(sim::SecurityOverheadOctets(security)) +
+                              " of auxiliary security header and MIC)"};
   }
   if (aOptions.frames < 1 || aOptions.frames > 10000000) throw CommandError{2, "--frames must be 1..10000000"};
   if (aOptions.channel < 11 || aOptions.channel > 26) throw CommandError{2, "--channel must be 11..26"};
@@ -106,6 +118,7 @@ void Run(const RangeOptions& aOptions) {
   }
   config.txPowerDbm = aOptions.txPower;
   config.payload = aOptions.payload;
+  config.security = security;
   config.frames = aOptions.frames;
   config.radioChannel = aOptions.channel;
   config.seed = aOptions.seed;
@@ -116,16 +129,25 @@ void Run(const RangeOptions& aOptions) {
   } else if (aOptions.csv) {
     std::cout << sim::FormatRangeCsv(points);
   } else {
-    std::printf("bsn rangetest: model %s, channel %d, tx power %d dBm, %d-octet payload (PSDU %d), %d frames per point, "
-                "noise floor %.1f dBm, seed %llu\n\n",
-                aOptions.model.c_str(), aOptions.channel, aOptions.txPower, aOptions.payload, aOptions.payload + 11,
-                aOptions.frames, config.channel.noiseFloorDbm, static_cast<unsigned long long>(aOptions.seed));
+    std::printf("bsn rangetest: model %s, channel %d, tx power %d dBm, %d-octet payload, security %s (PSDU %d), "
+                "%d frames per point, noise floor %.1f dBm, seed %llu\n\n",
+                aOptions.model.c_str(), aOptions.channel, aOptions.txPower, aOptions.payload, aOptions.security.c_str(),
+                sim::RangePsduLength(aOptions.payload, security), aOptions.frames, config.channel.noiseFloorDbm, static_cast<unsigned long long>(aOptions.seed));
     std::cout << sim::FormatRangeText(points);
+    uint64_t rejected = 0, micFailures = 0;
+    for (const sim::RangePoint& point : points) {
+      rejected += point.securityRejected;
+      micFailures += point.micFailures;
+    }
+    if (security != mac::SecurityLevel::kNone) {
+      std::printf("\nsecurity %s: %llu received frames rejected (%llu MIC failures)\n", aOptions.security.c_str(),
+                  static_cast<unsigned long long>(rejected), static_cast<unsigned long long>(micFailures));
+    }
   }
   if (!aOptions.plot.empty()) {
     Plot(points, aOptions.plot,
          "rangetest: " + aOptions.model + ", " + std::to_string(aOptions.txPower) + " dBm, " +
-             std::to_string(aOptions.payload) + "-octet payload");
+             std::to_string(aOptions.payload) + "-octet payload, security " + aOptions.security);
     if (!aOptions.json && !aOptions.csv) std::printf("\nplot: %s\n", aOptions.plot.c_str());
   }
 }
@@ -140,6 +162,10 @@ void RegisterRangetestCommand(CLI::App& aApp) {
       ->capture_default_str();
   command->add_option("--tx-power", options->txPower, "Transmit power, dBm")->capture_default_str();
   command->add_option("--payload", options->payload, "MAC payload octets")->capture_default_str();
+  command->add_option("--security", options->security,
+                      "MAC security of the data frames: none, mic-32, mic-64, mic-128, enc-mic-32, enc-mic-64, "
+                      "enc-mic-128 (the analytical PER uses the secured PSDU length)")
+      ->capture_default_str();
   command->add_option("--frames", options->frames, "Frames per point")->capture_default_str();
   command->add_option("--channel", options->channel, "802.15.4 channel 11..26")->capture_default_str();
   command->add_option("--model", options->model,

@@ -35,6 +35,14 @@ struct NetworkSummary {
   double simSeconds = 0.0;
   double wallSeconds = 0.0;
   uint64_t traceHash = 0;  // TraceHasher over the whole run (same seed, same hash)
+  // MAC security of the run's frames (plain-MAC runs; empty: not reported)
+  // and the coordinator's rejections of received frames.
+  std::string security;
+  uint64_t securityRejected = 0;  // refused, counter errors aside
+  uint64_t micFailures = 0;       // among them
+  // COUNTER_ERROR: a retransmission of a frame already accepted (its ACK
+  // was lost; same frame counter) or a replay.
+  uint64_t counterRejected = 0;
 };
 
 struct RunSummary {

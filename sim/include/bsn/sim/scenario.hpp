@@ -79,6 +79,9 @@ struct StarConfig {
   int txPowerDbm = 0;
   bool rxOffWhenIdle = false;
   double crystalPpm = 0.0;  // per-node clock error bound: period scaled by 1 + U(-ppm, ppm) 1e-6
+  // MAC security level of every frame (plain_mac_security.hpp names):
+  // secure by default, "none" sends in clear.
+  std::string security = "enc-mic-32";
 };
 
 // [[nodes]] of a body scenario: one MARG node strapped to a segment.
