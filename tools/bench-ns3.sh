@@ -4,6 +4,8 @@
 # Needs Debian's libns3-dev (optional; not in setup.sh) and a build with
 # bench_ns3_star (bench/ns3, configured where ns-3 is found) and bsn.
 # Usage: tools/bench-ns3.sh [BUILD_DIR] (default build/release)
+# Wall times: ours is RunStar (setup, run, summary); ns-3's is setup, Run and
+# Destroy, and its Run alone is shown too.
 # Points: 1, 8, 24 nodes at 10 and 100 Hz, 20-octet payload, 5 m, seed 1;
 # duration 10 s at 10 Hz, 2 s at 100 Hz (DURATION_10, DURATION_100 override).
 set -eu
@@ -38,15 +40,16 @@ for rate in 10 100; do
 done
 printf '%s' "$rows" | /usr/bin/python3 -c '
 import json, sys
-print("| nodes | rate Hz | sim s | our delivery | ns-3 delivery | our wall s | ns-3 wall s | speed ratio (ours / ns-3) |")
-print("|------:|--------:|------:|-------------:|--------------:|-----------:|------------:|--------------------------:|")
+print("| nodes | rate Hz | sim s | our delivery | ns-3 delivery | our wall s | ns-3 wall s | speed ratio (ours / ns-3) | ns-3 Run s | ratio to Run only |")
+print("|------:|--------:|------:|-------------:|--------------:|-----------:|------------:|--------------------------:|-----------:|------------------:|")
 for line in sys.stdin:
     head, ours, theirs = line.rstrip("\n").split("|")
     nodes, rate, duration = head.split()
     o = json.loads(ours)["network"]; t = json.loads(theirs)
     n = int(nodes); d = float(duration)
     our_speed = n * d / o["wall_seconds"]; their_speed = n * d / t["wall_seconds"]
-    print("| %5s | %7s | %5s | %12.4f | %13.4f | %10.4f | %11.4f | %25.1f |" % (
+    their_run_speed = n * d / t["run_seconds"]
+    print("| %5s | %7s | %5s | %12.4f | %13.4f | %10.4f | %11.4f | %25.1f | %10.4f | %17.1f |" % (
         nodes, rate, duration, o["delivery_ratio"], t["delivery_ratio"], o["wall_seconds"],
-        t["wall_seconds"], our_speed / their_speed))
+        t["wall_seconds"], our_speed / their_speed, t["run_seconds"], our_speed / their_run_speed))
 '

@@ -10,7 +10,8 @@
 // Usage: bench_ns3_star NODES RATE_HZ PAYLOAD DISTANCE_M DURATION_S SEED
 // Prints one JSON object: sent, confirmed (McpsDataConfirm SUCCESS),
 // delivered (distinct MSDUs indicated at the coordinator), delivery_ratio,
-// sim_seconds, wall_seconds (Simulator::Run only, as `bsn sim` reports).
+// sim_seconds, wall_seconds (setup, Simulator::Run and teardown, as `bsn sim`
+// times its run) and run_seconds (Simulator::Run alone).
 
 #include <ns3/core-module.h>
 #include <ns3/lr-wpan-module.h>
@@ -156,6 +157,9 @@ int main(int argc, char **argv)
         return 2;
     }
 
+    // Timed like `bsn sim` times RunStar: building the network, the run and
+    // tearing it down (argument parsing and printing excluded).
+    const auto start = std::chrono::steady_clock::now();
     RngSeedManager::SetSeed(seed);
     RngSeedManager::SetRun(1);
 
@@ -209,20 +213,22 @@ int main(int argc, char **argv)
 
     // Let the frames in flight at `duration` finish (backoffs + retries < 0.1 s).
     Simulator::Stop(stop + Seconds(0.1));
-    const auto start = std::chrono::steady_clock::now();
+    const auto runStart = std::chrono::steady_clock::now();
     Simulator::Run();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double run = std::chrono::duration<double>(std::chrono::steady_clock::now() - runStart).count();
     Simulator::Destroy();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     const uint64_t delivered = gCounters.mDelivered.size();
     std::printf("{\"simulator\":\"ns-3 lr-wpan\",\"nodes\":%u,\"rate\":%g,\"payload\":%u,\"distance\":%g,"
                 "\"sent\":%llu,\"confirmed\":%llu,\"no_ack\":%llu,\"channel_access_failures\":%llu,"
-                "\"delivered\":%llu,\"delivery_ratio\":%.6f,\"sim_seconds\":%g,\"wall_seconds\":%.6f}\n",
+                "\"delivered\":%llu,\"delivery_ratio\":%.6f,\"sim_seconds\":%g,\"wall_seconds\":%.6f,"
+                "\"run_seconds\":%.6f}\n",
                 nodes, rate, payload, distance, static_cast<unsigned long long>(gCounters.mSent),
                 static_cast<unsigned long long>(gCounters.mConfirmed),
                 static_cast<unsigned long long>(gCounters.mNoAck),
                 static_cast<unsigned long long>(gCounters.mAccessFailures),
                 static_cast<unsigned long long>(delivered),
-                gCounters.mSent == 0 ? 0.0 : static_cast<double>(delivered) / gCounters.mSent, duration, wall);
+                gCounters.mSent == 0 ? 0.0 : static_cast<double>(delivered) / gCounters.mSent, duration, wall, run);
     return 0;
 }
