@@ -32,6 +32,19 @@ Error Coordinator::Start(const CoordinatorConfig& aConfig) {
   return Error::kNone;
 }
 
+Error Coordinator::Restore(const CoordinatorConfig& aConfig, const nwk::NetworkParameters& aSaved) {
+  if (mStarted) return Error::kInvalidState;
+  if (aConfig.allowListCount > kMaxAllowList) return Error::kInvalidArgs;
+  if (aSaved.panId == 0xffff) return Error::kInvalidArgs;  // never formed: nothing to restore
+  mConfig = aConfig;
+  mConfig.nlme.role = nwk::DeviceType::kCoordinator;
+  mConfig.nlme.rxOnWhenIdle = true;
+  BSN_RETURN_IF_ERROR(mNlme.RestoreNetwork(mConfig.nlme, aSaved));
+  mStarted = true;
+  HandleNetworkFormed(Error::kNone);  // RestoreNetwork completes at once, without the formation callback
+  return Error::kNone;
+}
+
 TimeUs Coordinator::NetworkTime() const { return mFormed ? mScheduler.Now() - mFormedAt : 0; }
 
 // --- NLME events -------------------------------------------------------------

@@ -452,8 +452,18 @@ void Nlme::LeaveNetwork(bool aRejoin, bool aRemoveChildren) {
 
 void Nlme::HandleLeaveRequest(const NwkHeader& aHeader, const NwkCommand& aCommand) {
   if (aCommand.leave.request) {
-    // Only our parent may tell us to leave.
-    if (mState != State::kJoined || aHeader.src != mData.Position().parent) return;
+    // Only our parent may tell us to leave. While rejoining it is the parent
+    // we are trying (or the one we lost): a coordinator that restarted
+    // refuses our rejoin request from an address it no longer knows and
+    // answers with a leave with rejoin (3.6.1.10.3); obeying it makes us
+    // join afresh by association instead of retrying the rejoin forever.
+    const bool rejoining = mState == State::kRejoinScanning || mState == State::kRejoinWaitingResponse ||
+                           mState == State::kRejoinBackoff;
+    if (mState == State::kJoined) {
+      if (aHeader.src != mData.Position().parent) return;
+    } else if (!rejoining || (aHeader.src != mData.Position().parent && aHeader.src != mCandidateParent)) {
+      return;
+    }
     LeaveNetwork(aCommand.leave.rejoin, aCommand.leave.removeChildren);
     return;
   }

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <set>
 #include <vector>
 
 #include "fault_network.hpp"
@@ -30,16 +31,12 @@ TimeUs RestartAndWait(FaultNetwork& aNetwork, TimeUs aTimeoutUs) {
       aTimeoutUs);
 }
 
-// Fails today, two causes (requested from the coordinator's owner):
-// 1. the restarted coordinator forms again with an energy scan, and its own
-//    nodes' traffic makes the only allowed channel too noisy (above
-//    NlmeConfig::maxEdEnergy): it never forms. A restart should restore the
-//    saved network (Nlme::RestoreNetwork) instead of forming anew.
-// 2. with the formation forced (maxEdEnergy 255) it comes back on its PAN,
-//    rejects the nodes' frames (unknown device) and sends rejoin hints
-//    (leave with rejoin, 26 in 5 s), but the nodes stay joined.
-// Remove DISABLED_ to check.
-TEST(CoordinatorRestartTest, DISABLED_AllNodesBackWithinFiveSeconds) {
+// The restarted coordinator restores its saved network (Coordinator::
+// Restore: same PAN and channel, no energy scan, which its own nodes'
+// traffic would fail); the nodes, rejoining since they lost it, are refused
+// (their addresses are unknown to it) and told to leave with rejoin, and
+// join afresh by association and install code.
+TEST(CoordinatorRestartTest, AllNodesBackWithinFiveSeconds) {
   FaultNetworkConfig config;
   config.nodes = 4;
   FaultNetwork network(config);
@@ -48,11 +45,36 @@ TEST(CoordinatorRestartTest, DISABLED_AllNodesBackWithinFiveSeconds) {
   ASSERT_GE(back, 0) << "not every node joined and streaming 5 s after the coordinator restarted: "
                      << network.JoinReport();
   std::printf("coordinator restart: all nodes back after %.0f ms\n", back / 1000.0);
+  network.RunFor(1000000);
+  // The host's counts: no sample delivered twice, no slot marked lost
+  // twice. Not exact yet around the restart (docs/reliability.md): some
+  // indices of one node arrive after being marked lost ("late"), some of
+  // another are neither received nor marked ("unmarked"); printed here.
+  for (size_t i = 0; i < network.NodeCount(); ++i) {
+    std::set<uint64_t> received, lost;
+    for (const HostSample& s : network.Samples(i)) {
+      if (s.lost) {
+        EXPECT_TRUE(lost.insert(s.index).second) << "node " << i + 1 << " slot " << s.index << " lost twice";
+      } else {
+        EXPECT_TRUE(received.insert(s.index).second) << "node " << i + 1 << " sample " << s.index << " twice";
+      }
+    }
+    ASSERT_FALSE(received.empty());
+    const uint64_t first = *received.begin(), last = *received.rbegin();
+    uint64_t late = 0, unmarked = 0;
+    for (uint64_t k = first; k <= last; ++k) {
+      const size_t seen = received.count(k) + lost.count(k);
+      late += seen == 2 ? 1 : 0;
+      unmarked += seen == 0 ? 1 : 0;
+    }
+    std::printf("node %zu: %zu received, %zu marked lost, %llu late, %llu unmarked\n", i + 1, received.size(),
+                lost.size(), static_cast<unsigned long long>(late), static_cast<unsigned long long>(unmarked));
+  }
   EXPECT_EQ(network.UnattributedSamples(), 0u);
 }
 
-// What holds today: a restart crashes nothing, the nodes' devices stay
-// consistent and the host keeps every sample it got before it.
+// A restart crashes nothing, the nodes' devices stay consistent and the
+// host keeps every sample it got before it.
 TEST(CoordinatorRestartTest, RestartCrashesNothingAndKeepsTheSamplesBeforeIt) {
   FaultNetworkConfig config;
   config.nodes = 4;
@@ -62,7 +84,7 @@ TEST(CoordinatorRestartTest, RestartCrashesNothingAndKeepsTheSamplesBeforeIt) {
   uint64_t before = 0;
   for (size_t i = 0; i < network.NodeCount(); ++i) before += network.ReceivedCount(i);
   EXPECT_GE(before, 4u * 90u);
-  (void)RestartAndWait(network, 3000000);  // may time out today (see the test above)
+  ASSERT_GE(RestartAndWait(network, 5000000), 0) << network.JoinReport();
   uint64_t after = 0;
   for (size_t i = 0; i < network.NodeCount(); ++i) after += network.ReceivedCount(i);
   EXPECT_GE(after, before);

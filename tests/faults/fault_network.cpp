@@ -84,6 +84,8 @@ void FaultNetwork::NodeOn(size_t aIndex) {
 }
 
 void FaultNetwork::CoordinatorOff() {
+  // Its NV: the network it formed (a restart restores it, no new formation).
+  if (mCoordinator != nullptr && mCoordinator->App().IsFormed()) mSavedNetwork = mCoordinator->App().Network();
   mCoordinator.reset();
   mCoordinatorRadio.reset();
 }
@@ -109,7 +111,11 @@ void FaultNetwork::CoordinatorOn() {
   }
   coordinator::CoordinatorConfig config;
   config.nlme.channelMask = 1u << mConfig.channel;
-  IgnoreError(mCoordinator->App().Start(config));
+  if (mSavedNetwork.panId != 0xffff) {
+    IgnoreError(mCoordinator->App().Restore(config, mSavedNetwork));
+  } else {
+    IgnoreError(mCoordinator->App().Start(config));
+  }
 }
 
 bool FaultNetwork::AllJoined() const {

@@ -116,6 +116,7 @@ class FaultNetwork {
   std::unique_ptr<phy::SimRadio> mCoordinatorRadio;  // rebuilt with the device: a restart is a power cycle
   ByteSink mSink;
   std::unique_ptr<coordinator::CoordinatorDevice> mCoordinator;
+  nwk::NetworkParameters mSavedNetwork;  // the coordinator's NV: the network it formed
   sim::SimFlash mFlash;  // the coordinator's flash: its outgoing frame counter survives a power cycle
   uint8_t mNetworkKey[crypto::kAesKeySize] = {};
   AtRest mTruth;

@@ -58,6 +58,11 @@ class Coordinator final : public nwk::NlmeObserver,
   // Starts network formation with aConfig (copied). kInvalidState if
   // already started; NLME errors otherwise.
   [[nodiscard]] Error Start(const CoordinatorConfig& aConfig);
+  // Starts again on the network saved from an earlier life (Network(),
+  // kept in NV): no scans, so the traffic of its own nodes cannot make the
+  // channel look too noisy to form on, and the nodes' PAN stays valid.
+  // The tables start empty; the nodes come back by rejoining.
+  [[nodiscard]] Error Restore(const CoordinatorConfig& aConfig, const nwk::NetworkParameters& aSaved);
 
   // Replaces the allow-list (aCount <= kMaxAllowList; aEnabled false admits
   // everyone). Joined nodes that are no longer allowed are told to leave
@@ -92,6 +97,8 @@ class Coordinator final : public nwk::NlmeObserver,
   bool IsFormed() const { return mFormed; }
   uint8_t Channel() const { return mChannel; }
   uint16_t PanId() const { return mPanId; }
+  // What to save in NV for Restore() (valid once formed).
+  nwk::NetworkParameters Network() const { return mNlme.Parameters(); }
   const NodeTable& Nodes() const { return mNodes; }
   const CoordinatorCounters& Counters() const { return mCounters; }
   const app::HostLinkCounters& HostInputCounters() const { return mDeframer.GetCounters(); }

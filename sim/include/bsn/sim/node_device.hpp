@@ -171,6 +171,8 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
   phy::SimRadio& Radio() { return mRadio; }
   mac::Mac& Mac() { return mMac; }
   node::NodeApp& App() { return mApp; }
+  const nwk::Nlme& Nlme() const { return mNlme; }
+  const nwk::NwkDataService& Nwk() const { return mNwk; }
 
   // nwk::NlmeObserver: the application runs while joined.
   void HandleNetworkFormed(Error) override {}
