@@ -276,6 +276,37 @@ TEST_F(Network, EveryDeviceIsBackAfterTheCoordinatorRestarts) {
               static_cast<double>(lastBack - restart) / 1e6, static_cast<double>(kBound) / 1e6);
 }
 
+// A coordinator that restarted refuses a rejoin from an address it lost and
+// answers with a leave with rejoin (3.6.1.10.3): a device still rejoining
+// must obey it (and then join afresh), or it retries the refused rejoin
+// for ever.
+TEST_F(Network, RejoiningDeviceObeysItsParentsLeaveRequest) {
+  FormOnQuietChannel();
+  JoinEndDevices(1);
+  Node& device = *nodes[1];
+  ASSERT_TRUE(device.nlme().IsJoined());
+  const uint16_t address = device.nlme().ShortAddress();
+  coordinator().mac.powered = false;
+  const uint8_t sample[] = {9};
+  for (int i = 0; i < 3; ++i) {
+    uint8_t handle = 0;
+    IgnoreError(device.aps().Send(ToCoordinator(sample, 1, false), handle));
+    scheduler.RunFor(Milliseconds(200));
+  }
+  scheduler.RunFor(Milliseconds(300));
+  ASSERT_FALSE(device.nlme().IsJoined());  // lost its parent: rejoining
+  ASSERT_NE(device.nlme().GetState(), Nlme::State::kIdle);
+  coordinator().mac.powered = true;
+  NwkCommand leave;
+  leave.id = NwkCommandId::kLeave;
+  leave.leave.request = true;
+  leave.leave.rejoin = true;
+  ASSERT_EQ(coordinator().data().SendNwkCommand(address, leave, 1, 0, 0, address), Error::kNone);
+  scheduler.RunFor(Milliseconds(500));
+  EXPECT_EQ(device.left, 1);
+  EXPECT_EQ(device.nlme().GetState(), Nlme::State::kIdle);
+}
+
 TEST_F(Network, CommandedLeaveRemovesTheRouterAndItsChildren) {
   FormOnQuietChannel();
   Node& router = Add(0x00124b0000000100);
