@@ -455,7 +455,7 @@ void Nlme::HandleLeaveRequest(const NwkHeader& aHeader, const NwkCommand& aComma
     // Only our parent may tell us to leave. While rejoining it is the parent
     // we are trying (or the one we lost): a coordinator that restarted
     // refuses our rejoin request from an address it no longer knows and
-    // answers with a leave with rejoin (3.6.1.10.3); obeying it makes us
+    // answers with a leave with rejoin (05-3474 3.6.1.10); obeying it makes us
     // join afresh by association instead of retrying the rejoin forever.
     const bool rejoining = mState == State::kRejoinScanning || mState == State::kRejoinWaitingResponse ||
                            mState == State::kRejoinBackoff;

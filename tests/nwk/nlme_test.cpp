@@ -277,7 +277,7 @@ TEST_F(Network, EveryDeviceIsBackAfterTheCoordinatorRestarts) {
 }
 
 // A coordinator that restarted refuses a rejoin from an address it lost and
-// answers with a leave with rejoin (3.6.1.10.3): a device still rejoining
+// answers with a leave with rejoin (05-3474 3.6.1.10): a device still rejoining
 // must obey it (and then join afresh), or it retries the refused rejoin
 // for ever.
 TEST_F(Network, RejoiningDeviceObeysItsParentsLeaveRequest) {
