@@ -8,6 +8,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 
 #include "bsn/coordinator/coordinator_device.hpp"
@@ -212,7 +213,12 @@ struct BodyNetwork::Impl {
         scheduler, *coordinatorRadio, scheduler.CreateRng(1), scheduler.CreateRng(2), kCoordinatorIeee, sink, security);
     coordinator::CoordinatorConfig coordinatorConfig;
     coordinatorConfig.nlme.channelMask = 1u << config.channel;
-    if (coordinator->App().Start(coordinatorConfig) != Error::kNone) {
+    // After a restart it comes back on the network it saved (as firmware
+    // keeps it in flash): forming anew would scan a channel its own nodes
+    // keep busy and give the nodes a PAN they do not know.
+    const Error status = savedNetwork ? coordinator->App().Restore(coordinatorConfig, *savedNetwork)
+                                      : coordinator->App().Start(coordinatorConfig);
+    if (status != Error::kNone) {
       throw std::runtime_error("body network: the coordinator did not start");
     }
     for (size_t i = 0; i < nodes.size(); ++i) {
@@ -289,6 +295,7 @@ struct BodyNetwork::Impl {
   void PowerCoordinator(bool aOn) {
     if (!aOn) {
       if (!coordinator) return;
+      if (coordinator->App().IsFormed()) savedNetwork = coordinator->App().Network();
       AccumulateCoordinatorFrames();
       coordinator.reset();
       IgnoreError(coordinatorRadio->Sleep());
@@ -356,6 +363,7 @@ struct BodyNetwork::Impl {
   std::unique_ptr<phy::SimRadio> coordinatorRadio;
   ByteSink sink;
   SimFlash coordinatorFlash;
+  std::optional<nwk::NetworkParameters> savedNetwork;  // what the coordinator keeps in flash once formed
   std::vector<std::unique_ptr<SimFlash>> flash;  // per node, outlives its NodeDevice
   std::unique_ptr<coordinator::CoordinatorDevice> coordinator;
   std::vector<std::unique_ptr<SegmentTruth>> truths;

@@ -195,6 +195,42 @@ TEST(BodyNetworkFaultTest, RebootedNodeIsSilentWhileOffThenRejoins) {
   }
 }
 
+// A coordinator restart (off 1 s at t = 4 s): it comes back on the network
+// it saved, the nodes notice the lost parent, are told to rejoin, join again
+// by install code, and every one of them streams again within 5 s of the
+// coordinator's power-on (issue 10's fault suite bound).
+TEST(BodyNetworkFaultTest, CoordinatorRestartAllNodesStreamAgainWithinFiveSeconds) {
+  const BodyNetworkResult result =
+      RunBodyNetwork(Walk(5, 12.0), OneFault(FaultKind::kCoordinatorRestart, 4.0, 1.0, 0));
+  size_t formed = 0;
+  int64_t restoredAtUs = 0;
+  std::map<uint16_t, uint64_t> ieeeByShort;        // joins after the restart
+  std::map<uint64_t, int64_t> rejoinedAtUs;        // by IEEE address
+  std::map<uint64_t, uint64_t> samplesAfterRejoin;  // by IEEE address
+  host::HostLinkDecoder decoder([&](const host::Event& aEvent) {
+    if (const auto* event = std::get_if<host::CoordinatorEventUpdate>(&aEvent)) {
+      using Kind = host::CoordinatorEventUpdate::Kind;
+      if (event->kind == Kind::kNetworkFormed && ++formed == 2) restoredAtUs = event->networkTimeUs;
+      const bool joined = event->kind == Kind::kNodeJoined || event->kind == Kind::kNodeRejoined;
+      if (joined && formed == 2) {
+        ieeeByShort[event->shortAddress] = event->ieeeAddress;
+        rejoinedAtUs.emplace(event->ieeeAddress, event->networkTimeUs);
+      }
+    } else if (const auto* sample = std::get_if<host::OrientationSample>(&aEvent)) {
+      const auto it = ieeeByShort.find(sample->header.shortAddress);
+      if (formed == 2 && it != ieeeByShort.end()) ++samplesAfterRejoin[it->second];
+    }
+  });
+  decoder.Feed(0, ByteView(result.hostLinkBytes.data(), result.hostLinkBytes.size()));
+  ASSERT_EQ(formed, 2u);  // the first formation and the restored network
+  ASSERT_EQ(rejoinedAtUs.size(), result.nodes.size());
+  for (const auto& [ieee, atUs] : rejoinedAtUs) {
+    EXPECT_LE(atUs - restoredAtUs, 5'000'000) << std::hex << ieee;
+    // Back by 10 s at the latest: 2 s of the run left at 50 Hz.
+    EXPECT_GE(samplesAfterRejoin[ieee], 90u) << std::hex << ieee;
+  }
+}
+
 }  // namespace
 }  // namespace bsn::sim
 
