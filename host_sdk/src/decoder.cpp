@@ -47,10 +47,65 @@ class HostLinkDecoder::Impl {
     return *it->second;
   }
 
+  // The identity rule (docs/host-sdk.md): a short address only names a
+  // node until the coordinator hands it to another IEEE address (a fresh
+  // join after a coordinator restart can reassign them). A binding of
+  // aShortAddress to another known IEEE address parks the old tracking
+  // under its IEEE address, and the new IEEE address's own stream (parked,
+  // or bound to its previous short address) moves here: its loss tracker
+  // and sample indices continue, so a gap is counted once, on its owner.
+  detail::NodeStream& Bind(uint16_t aShortAddress, uint64_t aIeeeAddress) {
+    auto it = mNodes.find(aShortAddress);
+    if (aIeeeAddress == 0 ||
+        (it != mNodes.end() && (it->second->IeeeAddress() == 0 || it->second->IeeeAddress() == aIeeeAddress))) {
+      return Node(aShortAddress);  // unknown identity, first identity learned, or the same node
+    }
+    if (it != mNodes.end()) {
+      Park(std::move(it->second));
+      mNodes.erase(it);
+    }
+    std::unique_ptr<detail::NodeStream> stream;
+    if (auto parked = mParked.find(aIeeeAddress); parked != mParked.end()) {
+      stream = std::move(parked->second);
+      mParked.erase(parked);
+    } else {
+      for (auto active = mNodes.begin(); active != mNodes.end(); ++active) {
+        if (active->second->IeeeAddress() == aIeeeAddress) {  // moved from its previous short address
+          stream = std::move(active->second);
+          mNodes.erase(active);
+          break;
+        }
+      }
+    }
+    if (stream == nullptr) {
+      stream = std::make_unique<detail::NodeStream>(aShortAddress, mSettings);
+      stream->OnIdentity(aIeeeAddress);
+    }
+    stream->SetShortAddress(aShortAddress);
+    return *mNodes.emplace(aShortAddress, std::move(stream)).first->second;
+  }
+
+  void Park(std::unique_ptr<detail::NodeStream> aStream) {
+    const uint64_t ieee = aStream->IeeeAddress();
+    auto parked = mParked.find(ieee);
+    if (parked != mParked.end()) {
+      mRetired.push_back(std::move(parked->second));  // two streams of one IEEE: keep both summaries
+      parked->second = std::move(aStream);
+    } else {
+      mParked.emplace(ieee, std::move(aStream));
+    }
+  }
+
   std::vector<NodeSummary> Nodes() const {
     std::vector<NodeSummary> nodes;
     for (const auto& entry : mNodes) {
       nodes.push_back(entry.second->Summary());
+    }
+    for (const auto& entry : mParked) {
+      nodes.push_back(entry.second->Summary());
+    }
+    for (const auto& stream : mRetired) {
+      nodes.push_back(stream->Summary());
     }
     return nodes;
   }
@@ -121,7 +176,7 @@ class HostLinkDecoder::Impl {
 
   void OnNodeFrame(const bsn_NodeFrame& aFrame) {
     mClock.AddObservation(static_cast<int64_t>(aFrame.rx_time_us), mHostTimeUs);
-    detail::NodeStream& node = Node(aFrame.short_address);
+    detail::NodeStream& node = Bind(aFrame.short_address, aFrame.ieee_address);
     node.OnFrame(aFrame);
     const ByteView payload(aFrame.payload.bytes, aFrame.payload.size);
     switch (static_cast<app::ClusterId>(aFrame.cluster_id)) {
@@ -194,15 +249,16 @@ class HostLinkDecoder::Impl {
       case app::ClusterId::kNodeInfo: {
         bsn_NodeInfo info = bsn_NodeInfo_init_zero;
         if (Parse(payload, info, mCounters.malformedPayloads)) {
+          detail::NodeStream& owner = Bind(aFrame.short_address, info.ieee_address);
           NodeInfoUpdate update;
-          update.header = HeaderOf(aFrame, node);
+          update.header = HeaderOf(aFrame, owner);
           if (info.ieee_address != 0) update.header.ieeeAddress = info.ieee_address;
           update.firmwareVersion = BoundedString(info.firmware_version, sizeof(info.firmware_version));
           update.accelModel = BoundedString(info.accel_model, sizeof(info.accel_model));
           update.gyroModel = BoundedString(info.gyro_model, sizeof(info.gyro_model));
           update.magModel = BoundedString(info.mag_model, sizeof(info.mag_model));
           update.label = BoundedString(info.label, sizeof(info.label));
-          node.OnInfo(update);
+          owner.OnInfo(update);
           mSink(Event(update));
         }
         break;
@@ -240,6 +296,7 @@ class HostLinkDecoder::Impl {
         update.kind = CoordinatorEventUpdate::Kind::kNodeJoined;
         update.shortAddress = aEvent.event.node_joined.short_address;
         update.ieeeAddress = aEvent.event.node_joined.ieee_address;
+        Bind(update.shortAddress, update.ieeeAddress);
         break;
       case bsn_CoordinatorEvent_node_left_tag:
         update.kind = CoordinatorEventUpdate::Kind::kNodeLeft;
@@ -252,6 +309,7 @@ class HostLinkDecoder::Impl {
         update.shortAddress = aEvent.event.node_rejoined.short_address;
         update.ieeeAddress = aEvent.event.node_rejoined.ieee_address;
         update.previousShortAddress = aEvent.event.node_rejoined.previous_short_address;
+        Bind(update.shortAddress, update.ieeeAddress);
         break;
       default:
         break;
@@ -292,7 +350,9 @@ class HostLinkDecoder::Impl {
         NodeInfoUpdate info;
         info.label = node.label;
         info.header.ieeeAddress = node.ieeeAddress;
-        Node(node.shortAddress).OnInfo(info);
+        Bind(node.shortAddress, node.ieeeAddress).OnInfo(info);
+      } else if (mNodes.count(node.shortAddress) != 0) {
+        Bind(node.shortAddress, node.ieeeAddress);  // rebinds a tracked address, adds no stream
       }
     }
     mSink(Event(std::move(update)));
@@ -303,7 +363,9 @@ class HostLinkDecoder::Impl {
   ClockMapper mClock;
   std::array<uint8_t, app::kHostLinkMaxEncodedLength> mFrameBuffer{};
   app::HostLinkDeframer mDeframer;
-  std::map<uint16_t, std::unique_ptr<detail::NodeStream>> mNodes;
+  std::map<uint16_t, std::unique_ptr<detail::NodeStream>> mNodes;  // bound: short address -> its node now
+  std::map<uint64_t, std::unique_ptr<detail::NodeStream>> mParked;  // IEEE -> stream whose address was reassigned
+  std::vector<std::unique_ptr<detail::NodeStream>> mRetired;
   bsn_CoordinatorStatus mStatus = bsn_CoordinatorStatus_init_zero;
   // The hot-path messages, parsed in place record after record.
   bsn_NodeFrame mFrame = bsn_NodeFrame_init_zero;

@@ -36,6 +36,10 @@ class NodeStream {
 
   NodeSummary Summary() const;
   uint64_t IeeeAddress() const { return mIeeeAddress; }
+  void OnIdentity(uint64_t aIeeeAddress) { mIeeeAddress = aIeeeAddress; }
+  // The node's stream moved to another short address (a rejoin or a
+  // reassignment): its tracking continues under the new one.
+  void SetShortAddress(uint16_t aShortAddress) { mShortAddress = aShortAddress; }
 
  private:
   // What both orientation batch messages say about their samples.

@@ -46,10 +46,10 @@ TEST(CoordinatorRestartTest, AllNodesBackWithinFiveSeconds) {
                      << network.JoinReport();
   std::printf("coordinator restart: all nodes back after %.0f ms\n", back / 1000.0);
   network.RunFor(1000000);
-  // The host's counts: no sample delivered twice, no slot marked lost
-  // twice. Not exact yet around the restart (docs/reliability.md): some
-  // indices of one node arrive after being marked lost ("late"), some of
-  // another are neither received nor marked ("unmarked"); printed here.
+  // The host's counts are exact across the restart although the fresh
+  // joins reassign the short addresses (node 3 gets node 4's old one): the
+  // host binds streams to IEEE addresses (docs/host-sdk.md), so every index
+  // a node took in the window is received or marked lost, exactly once.
   for (size_t i = 0; i < network.NodeCount(); ++i) {
     std::set<uint64_t> received, lost;
     for (const HostSample& s : network.Samples(i)) {
@@ -69,6 +69,14 @@ TEST(CoordinatorRestartTest, AllNodesBackWithinFiveSeconds) {
     }
     std::printf("node %zu: %zu received, %zu marked lost, %llu late, %llu unmarked\n", i + 1, received.size(),
                 lost.size(), static_cast<unsigned long long>(late), static_cast<unsigned long long>(unmarked));
+    EXPECT_EQ(late, 0u) << "node " << i + 1 << ": samples marked lost that it delivered";
+    EXPECT_EQ(unmarked, 0u) << "node " << i + 1 << ": samples neither received nor marked lost";
+    EXPECT_EQ(received.size() + lost.size(), last - first + 1) << "node " << i + 1;
+    ASSERT_FALSE(lost.empty()) << "node " << i + 1 << ": the restart's gap is not marked";
+    EXPECT_GE(*lost.begin(), first) << "node " << i + 1 << ": a lost slot outside its window";
+    EXPECT_LE(*lost.rbegin(), last) << "node " << i + 1 << ": a lost slot outside its window";
+    ASSERT_NE(network.Node(i), nullptr);
+    EXPECT_GE(network.Node(i)->App().GetCounters().samplesTaken, last) << "node " << i + 1;
   }
   EXPECT_EQ(network.UnattributedSamples(), 0u);
 }

@@ -5,7 +5,7 @@ bsn_add_test(host_sdk_clock_test SOURCES clock_mapper_test.cpp LIBS bsn_host)
 bsn_add_test(host_sdk_orientation_test SOURCES orientation_test.cpp LIBS bsn_host)
 bsn_add_test(host_sdk_recording_test SOURCES recording_test.cpp LIBS bsn_host)
 bsn_add_test(host_sdk_transport_test SOURCES transport_test.cpp LIBS bsn_host util)
-bsn_add_test(host_sdk_decoder_test SOURCES decoder_test.cpp node_restart_test.cpp LIBS bsn_host)
+bsn_add_test(host_sdk_decoder_test SOURCES decoder_test.cpp node_restart_test.cpp node_identity_test.cpp LIBS bsn_host)
 bsn_add_test(host_sdk_export_test SOURCES export_test.cpp LIBS bsn_host)
 bsn_add_test(host_sdk_stream_test SOURCES stream_test.cpp LIBS bsn_host)
 
