@@ -13,6 +13,10 @@ constexpr double kBinomial16[17] = {1,     16,    120,   560,  1820, 4368, 8008,
 
 double OqpskBitErrorRate(double aSinrLinear) {
   if (!(aSinrLinear >= 0.0)) aSinrLinear = 0.0;  // also catches NaN
+  // The largest term is exp(-10 SINR); above SINR 75 (18.8 dB) it and every
+  // other term underflow to exactly 0, so the sum is 0: skip the 15 exp
+  // calls (most receptions in a simulation are far above this).
+  if (aSinrLinear >= 75.0) return 0.0;
   // 802.15.4-2006 E.4.1.8: the sum alternates; its terms are at most
   // 12870 in size, so double keeps ~12 significant digits of the result.
   double sum = 0.0;
