@@ -18,7 +18,7 @@ PACKAGES=(
   # interop and test tools
   tshark python3-scapy python3-protobuf python3-numpy python3-matplotlib python3-pytest
   # live view (web/): front-end build and the browser end-to-end test
-  nodejs npm chromium
+  nodejs chromium                     # npm: below (nodesource's nodejs carries its own)
 )
 
 missing=()
@@ -33,6 +33,14 @@ if ((${#missing[@]})); then
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 else
   echo "setup: all ${#PACKAGES[@]} packages present"
+fi
+
+# Debian's nodejs needs the separate npm package; a nodejs from nodesource
+# ships npm itself and conflicts with Debian's, so only install it if the
+# command is missing.
+if ! command -v npm >/dev/null 2>&1; then
+  echo "setup: installing npm"
+  apt-get install -y -qq --no-install-recommends npm
 fi
 
 # The live view's front end (web/) is built from the npm registry with its
