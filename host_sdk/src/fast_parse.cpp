@@ -212,6 +212,7 @@ bool FastOrientationBatch(ByteView aBytes, bsn_OrientationBatch& aBatch) {
           int32_t value = 0;
           ok = aBatch.samples_count < sizeof(aBatch.samples) / sizeof(aBatch.samples[0]) &&
                values.Sint(value, INT16_MAX);
+          if (!ok) break;  // a full array: refused, never written past its end
           aBatch.samples[aBatch.samples_count++] = static_cast<int16_t>(value);
         }
         break;

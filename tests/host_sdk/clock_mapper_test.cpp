@@ -25,7 +25,8 @@ class ClockMapperDriftTest : public ::testing::TestWithParam<Scenario> {};
 // node, so samples still share one time base). Before the warm-up, 25 ms.
 TEST_P(ClockMapperDriftTest, StaysWithinBoundForOneHour) {
   const Scenario scenario = GetParam();
-  std::mt19937_64 rng(static_cast<uint64_t>(scenario.driftPpm * 1000 + scenario.maxJitterUs));
+  // Through int64: a negative drift must not go straight from double to unsigned.
+  std::mt19937_64 rng(static_cast<uint64_t>(static_cast<int64_t>(scenario.driftPpm * 1000 + scenario.maxJitterUs)));
   std::uniform_real_distribution<double> jitter(0.0, scenario.maxJitterUs);
   const double rate = 1.0 + scenario.driftPpm * 1e-6;
   const double offsetUs = 1234567800.0;

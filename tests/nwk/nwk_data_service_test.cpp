@@ -71,7 +71,7 @@ class Air {
     std::vector<size_t> due;
     due.swap(mQueue);
     for (size_t index : due) {
-      const Transmission& t = log[index];
+      const Transmission t = log[index];  // a copy: delivering may append to log and reallocate it
       for (uint16_t listener : mRange[t.from]) {
         if (t.to != 0xffff && t.to != listener) continue;
         Device* d = mDevices[listener];
