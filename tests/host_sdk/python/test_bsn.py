@@ -26,10 +26,16 @@ def recording(tmp_path):
     return path, truth
 
 
+# The environment for the bsn executable: without LD_PRELOAD, which the
+# sanitizer run sets for this interpreter only (a statically sanitized
+# executable refuses a second, shared ASan runtime).
+CLI_ENV = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
+
+
 def run_cli(*args):
     if not CLI:
         pytest.skip("BSN_CLI not set")
-    return subprocess.run([CLI, *args], capture_output=True, text=True, timeout=60)
+    return subprocess.run([CLI, *args], capture_output=True, text=True, timeout=60, env=CLI_ENV)
 
 
 def test_load_gives_numpy_arrays_per_node(recording):
@@ -195,7 +201,7 @@ def test_cli_record_over_tcp_then_replay(recording, tmp_path):
     if not CLI:
         pytest.skip("BSN_CLI not set")
     proc = subprocess.Popen([CLI, "record", f"tcp://127.0.0.1:{port}", "--out", str(out)],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=CLI_ENV)
     time.sleep(2.5)
     proc.kill()  # SIGKILL: no chance to flush anything more
     killed_at = time.monotonic()
