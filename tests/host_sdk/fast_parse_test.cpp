@@ -73,8 +73,12 @@ bsn_OrientationBatch RandomBatch(Rng& aRng) {
     batch.samples[i] = static_cast<int16_t>(static_cast<int32_t>(aRng.Uniform(16383)) - 8191);
   }
   batch.flags = static_cast<uint8_t>(aRng.Uniform(8));
-  if (batch.representation == 0) batch.dropped_components = aRng.NextUint32() >> (32 - batch.samples_count / 3 * 2);
-  if (batch.representation == 0 && batch.samples_count == 0) batch.dropped_components = 0;
+  // Draw first (same random sequence), shift only when there are samples:
+  // a shift by 32 is undefined.
+  const uint32_t draw = batch.representation == 0 ? aRng.NextUint32() : 0;
+  if (batch.representation == 0 && batch.samples_count > 0) {
+    batch.dropped_components = draw >> (32 - batch.samples_count / 3 * 2);
+  }
   return batch;
 }
 
