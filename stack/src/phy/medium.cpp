@@ -11,6 +11,7 @@
 
 #include "bsn/phy/error_model.hpp"
 #include "bsn/phy/lqi_mapping.hpp"
+#include "db_memo.hpp"
 #include "bsn/phy/sim_radio.hpp"
 #include "bsn/phy/wifi_interferer.hpp"
 
@@ -59,6 +60,7 @@ struct Medium::Reception {
   double rxPowerDbm = 0.0;
   double shrSinrDb = 0.0;
   double minSinrDb = 0.0;
+  double minSinr = 0.0;  // linear, the ratio minSinrDb was computed from
   TimeUs chunkStart = 0;
   TimeUs psduStart = 0;
   TimeUs sfdTime = 0;
@@ -76,12 +78,32 @@ struct Medium::NodeSlot {
   SimRadio* radio = nullptr;
   Position position;
   double totalMw = 0.0;  // energy from every signal on the air except its own
+  // Set by AddSignalPowers for the signal just started: its power here and
+  // totalMw before it (the other signals' sum, in the same order).
+  double addedMw = 0.0;
+  double othersMw = 0.0;
   Reception rx;
   bool measuring = false;
   TimeUs measureStart = 0;
   TimeUs lastChange = 0;
   double energyIntegral = 0.0;  // mW * µs
   double peakMw = 0.0;
+};
+
+namespace {
+// log(1 - ber): the log-probability that one bit is received correctly.
+double LogKeep(double aBer) { return std::log1p(-aBer); }
+}  // namespace
+
+// Conversions on the receive path, memoised (db_memo.hpp). The BER memo
+// pays off under collisions: the same pair of links overlapping at the same
+// receiver gives the same SINR every time.
+struct Medium::Memo {
+  DbMemo<DbmToMw> dbmToMw;
+  DbMemo<MwToDbm> mwToDbm;
+  DbMemo<RatioToDb> ratioToDb;
+  DbMemo<OqpskBitErrorRate, 4096> ber;
+  DbMemo<LogKeep, 4096> logKeep;
 };
 
 struct Medium::LossEntry {
@@ -130,6 +152,7 @@ Medium::Medium(Scheduler& aScheduler, uint64_t aSeed, const MediumConfig& aConfi
       mSeed(aSeed),
       mConfig(aConfig),
       mModel(std::make_unique<LogDistanceModel>(LogDistanceParams{}, aSeed)),
+      mMemo(std::make_unique<Memo>()),
       mErrorRng(aSeed, kErrorStream),
       mFerRng(aSeed, kFrameErrorStream) {
   mNodes.reserve(64);
@@ -232,7 +255,14 @@ uint32_t Medium::RegisterNode(SimRadio* aRadio, const Position& aPosition) {
   slot.radio = aRadio;
   slot.position = aPosition;
   mNodes.push_back(slot);
-  return static_cast<uint32_t>(mNodes.size() - 1);
+  const uint32_t node = static_cast<uint32_t>(mNodes.size() - 1);
+  // Signals already on the air reach it too (AddSignalPowers builds on totalMw).
+  if (aRadio != nullptr && !mSignals.empty()) {
+    double total = 0.0;
+    for (const Signal& signal : mSignals) total += SignalPowerAtMw(signal, mNodes[node], node);
+    mNodes[node].totalMw = total;
+  }
+  return node;
 }
 
 void Medium::UnregisterNode(uint32_t aNode) {
@@ -266,11 +296,26 @@ double Medium::SignalPowerAtMw(const Signal& aSignal, const NodeSlot& aSlot, uin
   if (aSignal.isFrame) {
     const double lossDb = LossDbCached(aSignal.node, aNode, aSignal.channel);
     const double rejectionDb = mConfig.rejection.For(aSignal.channel, rxChannel);
-    return DbmToMw(aSignal.powerDbm - lossDb - rejectionDb);
+    return mMemo->dbmToMw(aSignal.powerDbm - lossDb - rejectionDb);
   }
   const double fraction = WifiInterferer::InBandFraction(aSignal.centreMhz, aSignal.bandwidthMhz, rxChannel);
   if (fraction <= 0.0) return 0.0;
-  return DbmToMw(aSignal.powerDbm - LossDbCached(aSignal.node, aNode, rxChannel)) * fraction;
+  return mMemo->dbmToMw(aSignal.powerDbm - LossDbCached(aSignal.node, aNode, rxChannel)) * fraction;
+}
+
+void Medium::AddSignalPowers(const Signal& aSignal) {
+  // The new signal is the last in mSignals, so adding its power to each sum
+  // gives the same result, bit for bit, as RefreshPowers' sum in list order.
+  for (uint32_t node = 0; node < mNodes.size(); ++node) {
+    NodeSlot& slot = mNodes[node];
+    if (!slot.used || slot.radio == nullptr) continue;
+    const double power = SignalPowerAtMw(aSignal, slot, node);
+    slot.addedMw = power;
+    slot.othersMw = slot.totalMw;
+    slot.totalMw += power;
+    if (slot.rx.active) slot.rx.interferenceMw += power;
+    if (slot.measuring) slot.peakMw = std::max(slot.peakMw, slot.totalMw + slot.radio->NoiseFloorMw());
+  }
 }
 
 void Medium::RefreshPowers() {
@@ -310,12 +355,16 @@ void Medium::ApplyBitErrors(Reception& aRx, TimeUs aFrom, TimeUs aTo, double aSi
   const int32_t first = FirstBitAtOrAfter(aFrom, aRx.psduStart, aRx.bits);
   const int32_t last = FirstBitAtOrAfter(aTo, aRx.psduStart, aRx.bits);
   if (last <= first) return;
-  aRx.minSinrDb = std::min(aRx.minSinrDb, RatioToDb(aSinr));
-  const double ber = OqpskBitErrorRate(aSinr);
+  // dB is monotonic in the ratio: only a new minimum needs the logarithm.
+  if (aSinr < aRx.minSinr) {
+    aRx.minSinr = aSinr;
+    aRx.minSinrDb = std::min(aRx.minSinrDb, mMemo->ratioToDb(aSinr));
+  }
+  const double ber = mMemo->ber(aSinr);
   if (ber <= 0.0) return;
   // Independent errors with probability ber: jump from error to error with
   // geometric gaps (exact, and cheap when ber is small).
-  const double logKeep = std::log1p(-ber);
+  const double logKeep = mMemo->logKeep(ber);
   double position = static_cast<double>(first);
   for (;;) {
     const double uniform = 1.0 - mErrorRng.NextDouble();  // (0, 1]
@@ -384,8 +433,8 @@ uint32_t Medium::StartFrame(uint32_t aNode, uint8_t aChannel, double aPowerDbm, 
   FillTrace(mSignals.back(), trace);
   for (MediumObserver* observer : mObservers) observer->HandleTxStart(trace);
 
-  RefreshPowers();
   const Signal& onAir = mSignals.back();
+  AddSignalPowers(onAir);
   for (uint32_t node = 0; node < mNodes.size(); ++node) {
     const NodeSlot& slot = mNodes[node];
     if (node == aNode || !slot.used || slot.radio == nullptr) continue;
@@ -398,20 +447,19 @@ uint32_t Medium::StartFrame(uint32_t aNode, uint8_t aChannel, double aPowerDbm, 
 void Medium::TryLock(uint32_t aNode, const Signal& aSignal) {
   NodeSlot& slot = mNodes[aNode];
   SimRadio& radio = *slot.radio;
-  const double signalMw = SignalPowerAtMw(aSignal, slot, aNode);
-  double interferenceMw = 0.0;
-  for (const Signal& other : mSignals) {
-    if (other.id != aSignal.id) interferenceMw += SignalPowerAtMw(other, slot, aNode);
-  }
+  // aSignal was just added (AddSignalPowers): everything else is interference.
+  const double signalMw = slot.addedMw;
+  const double interferenceMw = slot.othersMw;
   const double noiseMw = radio.NoiseFloorMw();
-  const double sinrDb = RatioToDb(signalMw / (noiseMw + interferenceMw));
+  const double sinr = signalMw / (noiseMw + interferenceMw);
+  const double sinrDb = mMemo->ratioToDb(sinr);
 
   RxTrace trace{};
   trace.signalId = aSignal.id;
   trace.txNode = aSignal.node;
   trace.rxNode = aNode;
   trace.time = mScheduler.Now();
-  trace.rxPowerDbm = MwToDbm(signalMw);
+  trace.rxPowerDbm = mMemo->mwToDbm(signalMw);
   trace.sinrDb = sinrDb;
   trace.minSinrDb = sinrDb;
 
@@ -437,13 +485,14 @@ void Medium::TryLock(uint32_t aNode, const Signal& aSignal) {
     rx.rxPowerDbm = trace.rxPowerDbm;
     rx.shrSinrDb = sinrDb;
     rx.minSinrDb = sinrDb;
+    rx.minSinr = sinr;
     rx.chunkStart = aSignal.start;
     rx.sfdTime = aSignal.start + kShrLength * kByteUs;
     rx.psduStart = aSignal.start + kShrPhrLength * kByteUs;
     rx.bits = 8 * aSignal.length;
     rx.bitErrors = 0;
     // RSSI as a real receiver measures it over the SHR: all energy in band.
-    rx.rssiDbm = ClampDbmToInt8(MwToDbm(signalMw + interferenceMw + noiseMw));
+    rx.rssiDbm = ClampDbmToInt8(mMemo->mwToDbm(signalMw + interferenceMw + noiseMw));
     rx.lqi = LqiFromSinrDb(sinrDb);
     rx.channel = aSignal.channel;
     rx.length = aSignal.length;
@@ -473,7 +522,7 @@ uint32_t Medium::StartBurst(uint32_t aNode, double aCentreMhz, double aBandwidth
   TxTrace trace;
   FillTrace(mSignals.back(), trace);
   for (MediumObserver* observer : mObservers) observer->HandleTxStart(trace);
-  RefreshPowers();
+  AddSignalPowers(mSignals.back());
   return signal.id;
 }
 

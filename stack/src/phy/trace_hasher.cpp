@@ -18,7 +18,16 @@ void TraceHasher::MixDouble(double aValue) {
     MixInt(aValue > 0 ? INT64_MAX : INT64_MIN);
     return;
   }
-  MixInt(std::llround(aValue * 1e6));
+  // std::llround, inline (the libm call was a third of the hasher's cost):
+  // round half away from zero; x - trunc(x) is exact for every double.
+  const double scaled = aValue * 1e6;
+  if (!(std::fabs(scaled) < 9.0e18)) {
+    MixInt(std::llround(scaled));
+    return;
+  }
+  double rounded = std::trunc(scaled);
+  if (std::fabs(scaled - rounded) >= 0.5) rounded += std::copysign(1.0, scaled);
+  MixInt(static_cast<int64_t>(rounded));
 }
 
 void TraceHasher::HandleTxStart(const TxTrace& aTx) {

@@ -179,11 +179,14 @@ class Medium {
   struct Reception;
   struct NodeSlot;
   struct LossEntry;
+  struct Memo;
 
   void CloseChunks(TimeUs aNow);
   void RefreshPowers();
+  void AddSignalPowers(const Signal& aSignal);
   double SignalPowerAtMw(const Signal& aSignal, const NodeSlot& aSlot, uint32_t aNode) const;
   double LossDbCached(uint32_t aTx, uint32_t aRx, uint8_t aChannel) const;
+  // Called right after AddSignalPowers(aSignal).
   void TryLock(uint32_t aNode, const Signal& aSignal);
   void ApplyBitErrors(Reception& aRx, TimeUs aFrom, TimeUs aTo, double aSinr);
   void EmitRx(const RxTrace& aTrace);
@@ -194,6 +197,7 @@ class Medium {
   uint64_t mSeed;
   MediumConfig mConfig;
   std::unique_ptr<PropagationModel> mModel;
+  std::unique_ptr<Memo> mMemo;
   Rng mErrorRng;
   std::vector<NodeSlot> mNodes;
   std::vector<Signal> mSignals;  // On the air now.
