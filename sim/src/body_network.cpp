@@ -17,6 +17,8 @@
 #include "bsn/phy/pcap_sniffer.hpp"
 #include "bsn/phy/propagation.hpp"
 #include "bsn/sim/air_monitor.hpp"
+#include "bsn/sim/channel_setup.hpp"
+#include "bsn/sim/crystal_clock.hpp"
 #include "body_network_metrics.hpp"
 #include "bsn/sim/node_device.hpp"
 
@@ -85,10 +87,45 @@ bsn_StreamMode ToStreamMode(BodyStreamMode aMode) {
   return bsn_StreamMode_STREAM_MODE_ORIENTATION;
 }
 
+// 2.4 GHz O-QPSK channel page 0: channels 11-26 (802.15.4-2006 6.1.2).
+constexpr uint32_t kChannelPage0Mask = 0x07fff800;
+
+uint32_t ChannelMask(const BodyNetworkConfig& aConfig) {
+  return aConfig.channelMask != 0 ? aConfig.channelMask : 1u << aConfig.channel;
+}
+
+// Counts airtime on the channel the coordinator formed on (known once it
+// formed when it had several to choose from).
+class FormedChannelAirtime final : public phy::MediumObserver {
+ public:
+  explicit FormedChannelAirtime(uint8_t aChannel) : mChannel(aChannel), mMeter(aChannel) {}
+  void SetChannel(uint8_t aChannel) {
+    if (aChannel != mChannel) mMeter = AirtimeMeter(aChannel);
+    mChannel = aChannel;
+  }
+  void HandleTxStart(const phy::TxTrace& aTx) override {
+    if (mChannel != 0) mMeter.HandleTxStart(aTx);
+  }
+  TimeUs Airtime() const { return mMeter.Airtime(); }
+  uint64_t Frames() const { return mMeter.Frames(); }
+
+ private:
+  uint8_t mChannel;
+  AirtimeMeter mMeter;
+};
+
 void Validate(const BodyNetworkConfig& aConfig, const BodyRunOptions& aOptions) {
   if (aConfig.nodes.empty()) throw std::invalid_argument("body network: no nodes");
   if (aConfig.seconds <= 0.0) throw std::invalid_argument("body network: seconds must be > 0");
   if (aConfig.channel < 11 || aConfig.channel > 26) throw std::invalid_argument("body network: channel 11..26");
+  if ((aConfig.channelMask & ~kChannelPage0Mask) != 0) {
+    throw std::invalid_argument("body network: the channel mask may hold only channels 11..26");
+  }
+  for (const BodyNodeSpec& node : aConfig.nodes) {
+    if (!(std::fabs(node.crystalPpm) <= kMaxCrystalPpm)) {
+      throw std::invalid_argument("body network: " + node.label + " crystal_ppm out of [-200, 200]");
+    }
+  }
   for (const FaultConfig& fault : aOptions.faults) {
     const bool needsNode = fault.kind != FaultKind::kCoordinatorRestart;
     if (needsNode && (fault.node < 1 || static_cast<size_t>(fault.node) > aConfig.nodes.size())) {
@@ -126,6 +163,7 @@ struct BodyNetwork::Impl {
     std::vector<TimedQuaternion> samples;
     std::vector<double> latencyMs;
     uint64_t lost = 0;
+    int64_t maxClockErrorUs = 0;
   };
   // What a node did in boots that a reboot fault ended.
   struct PastBoots {
@@ -143,11 +181,16 @@ struct BodyNetwork::Impl {
         medium(scheduler, aConfig.seed),
         body(MakeBodyModel(aConfig)),
         coordinatorTruth(body, aConfig.coordinator, aConfig.standSeconds),
-        airtime(aConfig.channel),
+        airtime(ChannelMask(aConfig) == (1u << aConfig.channel) ? aConfig.channel : 0),
         decoder([this](const host::Event& aEvent) { HandleEvent(aEvent); }),
         tick(scheduler, &Timer::Member<Impl, &Impl::HandleTick>, this),
         joinTimer(scheduler, &Timer::Member<Impl, &Impl::HandleJoinTimer>, this) {
-    medium.SetPropagationModel(std::make_unique<phy::OnBodyCm3Model>(phy::OnBodyCm3Params{}, aConfig.seed));
+    if (aConfig.channelModel) {
+      medium.SetPropagationModel(CreateChannelModel(*aConfig.channelModel, aConfig.seed));
+      radioConfig = MakeRadioConfig(*aConfig.channelModel, aConfig.channel, aConfig.txPowerDbm);
+    } else {
+      medium.SetPropagationModel(std::make_unique<phy::OnBodyCm3Model>(phy::OnBodyCm3Params{}, aConfig.seed));
+    }
     medium.AddObserver(&airtime);
     if (!options.pcapPath.empty()) {
       sniffer = std::make_unique<phy::PcapSniffer>(medium, options.pcapPath);
@@ -177,7 +220,8 @@ struct BodyNetwork::Impl {
     NodeDeviceConfig nodeConfig;
     nodeConfig.ieeeAddress = kNodeIeeeBase + aIndex + 1;
     nodeConfig.streamId = static_cast<uint32_t>(100 + 10 * aIndex);
-    nodeConfig.channelMask = 1u << config.channel;
+    nodeConfig.channelMask = ChannelMask(config);
+    nodeConfig.crystalPpm = spec.crystalPpm;
     nodeConfig.rxOnWhenIdle = !spec.rxOffWhenIdle;
     nodeConfig.radio = radioConfig;
     nodeConfig.radio.txPowerDbm = spec.txPowerDbm.value_or(config.txPowerDbm);
@@ -212,7 +256,7 @@ struct BodyNetwork::Impl {
     coordinator = std::make_unique<coordinator::CoordinatorDevice>(
         scheduler, *coordinatorRadio, scheduler.CreateRng(1), scheduler.CreateRng(2), kCoordinatorIeee, sink, security);
     coordinator::CoordinatorConfig coordinatorConfig;
-    coordinatorConfig.nlme.channelMask = 1u << config.channel;
+    coordinatorConfig.nlme.channelMask = ChannelMask(config);
     // After a restart it comes back on the network it saved (as firmware
     // keeps it in flash): forming anew would scan a channel its own nodes
     // keep busy and give the nodes a PAN they do not know.
@@ -318,6 +362,7 @@ struct BodyNetwork::Impl {
   // Moves the radios with the body and hands the host-link bytes on.
   void HandleTick() {
     const double t = static_cast<double>(scheduler.Now()) * 1e-6;
+    if (coordinator && coordinator->App().IsFormed()) airtime.SetChannel(coordinator->App().Channel());
     coordinatorRadio->SetPosition(ToPhy(coordinatorTruth.Position(t)));
     for (size_t i = 0; i < nodes.size(); ++i) {
       if (nodes[i]) nodes[i]->Radio().SetPosition(ToPhy(truths[i]->Position(t)));
@@ -344,6 +389,14 @@ struct BodyNetwork::Impl {
       return;
     }
     d.samples.push_back({sample->header.networkTimeUs, ToEigen(sample->quaternion)});
+    // How far the stamp is from the true time the sample was taken: the
+    // node's crystal error accumulated since it was powered.
+    for (const std::unique_ptr<NodeDevice>& node : nodes) {
+      if (!node || !node->IsJoined() || node->ShortAddress() != sample->header.shortAddress) continue;
+      const TimeUs stamp = sample->header.networkTimeUs;
+      const TimeUs error = stamp - node->LocalClock().ToTrue(stamp);
+      d.maxClockErrorUs = std::max<int64_t>(d.maxClockErrorUs, error < 0 ? -error : error);
+    }
     // Latency: host receive time (virtual) minus the sample's network time
     // (the nodes' network clocks run on the virtual time base).
     d.latencyMs.push_back(static_cast<double>(scheduler.Now() - sample->header.networkTimeUs) * 1e-3);
@@ -357,7 +410,7 @@ struct BodyNetwork::Impl {
   phy::Medium medium;
   BodyModel body;
   SegmentTruth coordinatorTruth;
-  AirtimeMeter airtime;
+  FormedChannelAirtime airtime;
   std::unique_ptr<phy::PcapSniffer> sniffer;
   phy::SimRadioConfig radioConfig;
   std::unique_ptr<phy::SimRadio> coordinatorRadio;
@@ -402,6 +455,7 @@ BodyNetworkResult BodyNetwork::Impl::Summarise() {
     r.framesSent = past[i].framesSent;
     r.macRetries = past[i].macRetries;
     r.reboots = past[i].reboots;
+    r.crystalPpm = config.nodes[i].crystalPpm;
     if (nodes[i]) {
       r.joined = nodes[i]->IsJoined();
       r.shortAddress = nodes[i]->IsJoined() ? nodes[i]->ShortAddress() : past[i].shortAddress;
@@ -412,6 +466,7 @@ BodyNetworkResult BodyNetwork::Impl::Summarise() {
     const Decoded& d = decoded[r.shortAddress];
     r.samplesReceived = d.samples.size();
     r.samplesLost = d.lost;
+    r.maxClockErrorMs = static_cast<double>(d.maxClockErrorUs) * 1e-3;
     r.deliveredPercent = r.samplesExpected == 0 ? 0.0
                                                 : 100.0 * static_cast<double>(r.samplesReceived) /
                                                       static_cast<double>(r.samplesExpected);
@@ -463,6 +518,8 @@ BodyNetworkResult BodyNetwork::Impl::Summarise() {
   result.channelUtilisation =
       scheduler.Now() > 0 ? static_cast<double>(airtime.Airtime()) / static_cast<double>(scheduler.Now()) : 0.0;
   result.airFrames = airtime.Frames();
+  result.formed = coordinator && coordinator->App().IsFormed();
+  result.channel = result.formed ? coordinator->App().Channel() : 0;
   result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   result.hostLinkBytes = sink.all;
   return result;

@@ -34,6 +34,19 @@ std::string FormatBodyNetworkText(const BodyNetworkResult& aResult) {
                 100.0 * aResult.channelUtilisation, aResult.kneeRmsErrorLeftDeg, aResult.kneeRmsErrorRightDeg,
                 aResult.simSeconds, aResult.wallSeconds);
   out << line;
+  if (!aResult.formed) {
+    out << "network: the coordinator formed no network (every channel of its mask above the ED limit?)\n";
+  } else {
+    out << "network: formed on channel " << static_cast<int>(aResult.channel) << "\n";
+  }
+  std::string clocks;
+  for (const BodyNodeResult& n : aResult.nodes) {
+    if (n.crystalPpm == 0.0) continue;
+    std::snprintf(line, sizeof(line), "%s%s %+.1f ppm (stamps off by up to %.2f ms)", clocks.empty() ? "" : ", ",
+                  n.label.c_str(), n.crystalPpm, n.maxClockErrorMs);
+    clocks += line;
+  }
+  if (!clocks.empty()) out << "crystals: " << clocks << "\n";
   return out.str();
 }
 
@@ -51,7 +64,8 @@ std::string FormatBodyNetworkJson(const BodyNetworkResult& aResult) {
         << ",\"rssi_dbm\":" << (n.hasLink ? std::to_string(n.rssiDbm) : "null")
         << ",\"lqi\":" << (n.hasLink ? std::to_string(n.lqi) : "null")
         << ",\"rms_roll_deg\":" << JsonNumber(n.rmsRollDeg) << ",\"rms_pitch_deg\":" << JsonNumber(n.rmsPitchDeg)
-        << ",\"rms_yaw_deg\":" << JsonNumber(n.rmsYawDeg) << "}";
+        << ",\"rms_yaw_deg\":" << JsonNumber(n.rmsYawDeg) << ",\"crystal_ppm\":" << JsonNumber(n.crystalPpm)
+        << ",\"clock_error_ms\":" << JsonNumber(n.maxClockErrorMs) << "}";
   }
   out << "],\"network\":{\"frames_sent\":" << aResult.framesSent << ",\"frames_delivered\":" << aResult.framesDelivered
       << ",\"samples_expected\":" << aResult.samplesExpected << ",\"samples_delivered\":" << aResult.samplesReceived
@@ -61,6 +75,8 @@ std::string FormatBodyNetworkJson(const BodyNetworkResult& aResult) {
       << ",\"channel_utilisation\":" << JsonNumber(aResult.channelUtilisation) << ",\"air_frames\":" << aResult.airFrames
       << ",\"knee_rms_error_left_deg\":" << JsonNumber(aResult.kneeRmsErrorLeftDeg)
       << ",\"knee_rms_error_right_deg\":" << JsonNumber(aResult.kneeRmsErrorRightDeg)
+      << ",\"formed\":" << (aResult.formed ? "true" : "false")
+      << ",\"channel\":" << (aResult.formed ? std::to_string(aResult.channel) : "null")
       << ",\"sim_seconds\":" << JsonNumber(aResult.simSeconds) << ",\"wall_seconds\":" << JsonNumber(aResult.wallSeconds)
       << "}}";
   return out.str();

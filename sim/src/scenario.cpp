@@ -13,7 +13,10 @@
 #include <toml++/toml.h>
 
 #include "bsn/mac/security/security_config.hpp"
+#include "bsn/phy/propagation.hpp"
+#include "bsn/phy/sim_radio.hpp"
 #include "bsn/sim/body/body_model.hpp"
+#include "bsn/sim/crystal_clock.hpp"
 #include "bsn/sim/plain_mac_security.hpp"
 
 namespace bsn::sim {
@@ -224,6 +227,8 @@ void ApplyOverride(toml::table& aRoot, const std::string& aOverride, Context& aC
   }
 }
 
+constexpr uint32_t kAllChannelsMask = 0x07fff800;  // channels 11..26
+
 const std::vector<std::string> kModels{"log-distance-fixed", "log-distance", "free-space", "on-body-cm3"};
 
 void ReadChannelModel(TableReader& aReader, ChannelModelConfig& aOut) {
@@ -320,7 +325,7 @@ BodyNodeConfig ReadBodyNode(TableReader& aReader, const Context& aContext, const
   aReader.Integer("rate", 10, 200, out.rate);
   aReader.Choice("stream", {"orientation", "raw", "both"}, out.stream);
   aReader.Choice("fusion", {"dcm", "madgwick", "robust"}, out.fusion);
-  aReader.Number("crystal_ppm", 0.0, 1000.0, out.crystalPpm);
+  aReader.Number("crystal_ppm", -kMaxCrystalPpm, kMaxCrystalPpm, out.crystalPpm);
   aReader.Bool("rx_off_when_idle", out.rxOffWhenIdle);
   aReader.Finish();
   return out;
@@ -401,6 +406,61 @@ void ReadFaultsAndInterference(TableReader& aTop, const Context& aContext, int a
   }
 }
 
+// What a body scenario's [channel_model] starts from: the on-body model
+// and receiver the body network uses without one.
+ChannelModelConfig BodyChannelDefaults() {
+  const phy::SimRadioConfig radio;
+  ChannelModelConfig out;
+  out.model = "on-body-cm3";
+  out.shadowingSigmaDb = phy::OnBodyCm3Params{}.sigmaDb;
+  // -174 dBm/Hz + 10 log10(2 MHz) + noise figure (sim_radio.hpp).
+  out.noiseFloorDbm = -174.0 + 10.0 * std::log10(2e6) + radio.noiseFigureDb;
+  out.sensitivityDbm = radio.sensitivityDbm;
+  out.ccaThresholdDbm = radio.ccaThresholdDbm;
+  return out;
+}
+
+// coordinator.channels = [N, ...]: each a channel 11..26, once.
+void ReadChannelList(TableReader& aReader, const Context& aContext, const toml::node* aChannels, uint32_t& aMask) {
+  const toml::node* channels = aChannels;
+  const toml::array* array = channels->as_array();
+  if (array == nullptr || array->empty()) {
+    Fail(aContext, aReader.Path("channels"), channels, "expected a list of channels 11..26, e.g. [15, 20, 25]");
+  }
+  aMask = 0;
+  for (const toml::node& element : *array) {
+    const int64_t value = element.value<int64_t>().value_or(0);
+    // 2.4 GHz O-QPSK channel page 0: channels 11-26 (802.15.4-2006 6.1.2).
+    if (!element.is_integer() || value < 11 || value > 26) {
+      Fail(aContext, aReader.Path("channels"), channels, "every entry must be a channel 11..26");
+    }
+    const uint32_t bit = 1u << static_cast<unsigned>(value);
+    if (aMask & bit) Fail(aContext, aReader.Path("channels"), channels, "channel " + std::to_string(value) + " is listed twice");
+    aMask |= bit;
+  }
+}
+
+// coordinator.channel = N | "auto" (every channel 11..26), or
+// coordinator.channels = [N, ...]: the formation channel mask. channels,
+// when given, replaces channel (so --set coordinator.channels=[15,20] works
+// on a preset that names one channel).
+void ReadBodyChannels(TableReader& aReader, const Context& aContext, int& aChannel, uint32_t& aMask) {
+  const toml::node* channel = aReader.Take("channel");
+  const toml::node* channels = aReader.Take("channels");
+  if (channel != nullptr && channel->is_string()) {
+    if (channel->value<std::string>().value_or("") != "auto") {
+      Fail(aContext, aReader.Path("channel"), channel, "expected a channel 11..26 or \"auto\"");
+    }
+    aMask = kAllChannelsMask;
+  } else if (channel != nullptr) {
+    aReader.Integer("channel", 11, 26, aChannel);
+  }
+  if (channels != nullptr) ReadChannelList(aReader, aContext, channels, aMask);
+  if (aMask == 0) return;
+  for (aChannel = 11; (aMask & (1u << aChannel)) == 0; ++aChannel) {
+  }
+}
+
 void ReadBody(TableReader& aTop, const Context& aContext, Scenario& aScenario) {
   BodyScenarioConfig& body = aScenario.body;
   aScenario.coordinator.channel = 15;
@@ -413,9 +473,15 @@ void ReadBody(TableReader& aTop, const Context& aContext, Scenario& aScenario) {
     reader.Number("height_m", 1.2, 2.2, body.heightM);
     reader.Finish();
   }
+  if (const toml::table* table = aTop.Table("channel_model")) {
+    aScenario.channel = BodyChannelDefaults();
+    TableReader reader(*table, "channel_model", aContext);
+    ReadChannelModel(reader, aScenario.channel);
+    body.hasChannelModel = true;
+  }
   if (const toml::table* table = aTop.Table("coordinator")) {
     TableReader reader(*table, "coordinator", aContext);
-    reader.Integer("channel", 11, 26, aScenario.coordinator.channel);
+    ReadBodyChannels(reader, aContext, aScenario.coordinator.channel, body.channelMask);
     if (reader.Take("segment") != nullptr) ReadSegment(reader, aContext, body.coordinatorSegment);
     ReadOffset(reader, aContext, "offset", body.coordinatorOffset);
     reader.Finish();

@@ -1,7 +1,7 @@
 # tests/sim: scenario parsing, the star network, rangetest.
 bsn_add_test(sim_test
   SOURCES scenario_test.cpp star_network_test.cpp range_test_test.cpp body_model_test.cpp
-    body_scenario_test.cpp motion_script_test.cpp
+    body_scenario_test.cpp motion_script_test.cpp crystal_clock_test.cpp
   LIBS bsn_sim)
 
 # The command line: a bad key exits 2 naming the key; --json is valid JSON
@@ -15,6 +15,10 @@ bsn_add_test(sim_body_test SOURCES body_network_test.cpp LIBS bsn_sim_body)
 
 # Real-time serving: TCP clients, the pty, the sim: URI (at most ~2 s wall each).
 bsn_add_test(sim_serve_test SOURCES realtime_serve_test.cpp LIBS bsn_sim_serve)
+
+# Body-scenario features: crystal errors, [channel_model], formation on the
+# quietest channel of a mask under Wi-Fi.
+bsn_add_test(sim_body_features_test SOURCES body_features_test.cpp LIBS bsn_sim_body)
 
 # The body presets end to end (a few virtual seconds each).
 bsn_add_test(sim_body_presets_test SOURCES body_presets_test.cpp LIBS bsn_sim_body)

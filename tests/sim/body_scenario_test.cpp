@@ -134,8 +134,52 @@ TEST(BodyScenarioTest, NodeMistakesNameKeyAndLine) {
   error = ErrorOf(std::string("distance = 3.0\n") + kTwoNodes);
   EXPECT_NE(error.find("body.toml:1"), std::string::npos) << error;
   EXPECT_NE(error.find("'distance': unknown key"), std::string::npos) << error;
-  // A clock error is refused rather than silently ignored.
-  EXPECT_NE(ErrorOf(kTwoNodes, {"nodes.1.crystal_ppm=20"}).find("not modelled"), std::string::npos);
+  // A crystal beyond +-200 ppm, from an override and from the file (line 8).
+  error = ErrorOf(kTwoNodes, {"nodes.1.crystal_ppm=250"});
+  EXPECT_NE(error.find("--set nodes.1.crystal_ppm=250"), std::string::npos) << error;
+  EXPECT_NE(error.find("[-200, 200]"), std::string::npos) << error;
+  text = kTwoNodes;
+  text.insert(text.find("offset = [0.05"), "crystal_ppm = -300.0\n");
+  error = ErrorOf(text);
+  EXPECT_NE(error.find("body.toml:8"), std::string::npos) << error;
+  EXPECT_NE(error.find("'nodes.1.crystal_ppm'"), std::string::npos) << error;
+}
+
+TEST(BodyScenarioTest, CrystalChannelModelAndChannelMaskReachTheConfig) {
+  // crystal_ppm per node, also from --set as the issue writes it.
+  BodyNetworkConfig config =
+      BodyNetworkConfigFromScenario(LoadScenario("lower-body-7", {"nodes.2.crystal_ppm=40", "nodes.3.crystal_ppm=-40"}));
+  EXPECT_EQ(config.nodes[0].crystalPpm, 0.0);
+  EXPECT_EQ(config.nodes[1].crystalPpm, 40.0);
+  EXPECT_EQ(config.nodes[2].crystalPpm, -40.0);
+  // No [channel_model]: the on-body model as before; one channel.
+  EXPECT_FALSE(config.channelModel.has_value());
+  EXPECT_EQ(config.channelMask, 0u);
+  // [channel_model] in a body scenario starts from the body defaults.
+  config = BodyNetworkConfigFromScenario(LoadScenario("lower-body-7", {"channel_model.shadowing_sigma_db=0"}));
+  ASSERT_TRUE(config.channelModel.has_value());
+  EXPECT_EQ(config.channelModel->model, "on-body-cm3");
+  EXPECT_EQ(config.channelModel->shadowingSigmaDb, 0.0);
+  EXPECT_NEAR(config.channelModel->noiseFloorDbm, -101.0, 0.05);  // kTB over 2 MHz + 10 dB noise figure
+  config = BodyNetworkConfigFromScenario(
+      LoadScenario("lower-body-7", {"channel_model.model=log-distance-fixed", "channel_model.reference_loss_db=60"}));
+  EXPECT_EQ(config.channelModel->model, "log-distance-fixed");
+  EXPECT_EQ(config.channelModel->referenceLossDb, 60.0);
+  EXPECT_NE(ErrorOf(kTwoNodes, {"channel_model.model=two-ray"}).find("'channel_model.model'"), std::string::npos);
+  EXPECT_NE(ErrorOf(kTwoNodes, {"channel_model.colour=1"}).find("'channel_model.colour': unknown key"),
+            std::string::npos);
+  // A channel mask: a list (replacing the preset's single channel), or "auto".
+  config = BodyNetworkConfigFromScenario(LoadScenario("lower-body-7", {"coordinator.channels=[25, 15, 20]"}));
+  EXPECT_EQ(config.channelMask, (1u << 15) | (1u << 20) | (1u << 25));
+  EXPECT_EQ(config.channel, 15);  // the lowest of the mask
+  config = BodyNetworkConfigFromScenario(LoadScenario("lower-body-7", {"coordinator.channel=auto"}));
+  EXPECT_EQ(config.channelMask, 0x07fff800u);
+  std::string error = ErrorOf(kTwoNodes, {"coordinator.channels=[15, 27]"});
+  EXPECT_NE(error.find("'coordinator.channels'"), std::string::npos) << error;
+  EXPECT_NE(error.find("11..26"), std::string::npos) << error;
+  EXPECT_NE(ErrorOf(kTwoNodes, {"coordinator.channels=[15, 15]"}).find("twice"), std::string::npos);
+  EXPECT_NE(ErrorOf(kTwoNodes, {"coordinator.channels=[]"}).find("list of channels"), std::string::npos);
+  EXPECT_NE(ErrorOf(kTwoNodes, {"coordinator.channel=any"}).find("\"auto\""), std::string::npos);
 }
 
 TEST(BodyScenarioTest, MotionMistakesNameKeyAndLine) {

@@ -78,6 +78,15 @@ check(clear[0]["security"] == "none" and clear[0]["psdu_bytes"] == 127 and clear
       clear)
 bad = run("sim", "star", "--set", "payload=110")
 check(bad.returncode == 2 and "--set payload=110" in bad.stderr and "at most 106" in bad.stderr, bad.stderr)
+# Body scenarios: a crystal out of range names the override; a short run
+# with a drifting node reports its clock and the formation channel.
+bad = run("sim", "lower-body-7", "--set", "nodes.2.crystal_ppm=400")
+check(bad.returncode == 2 and "--set nodes.2.crystal_ppm=400" in bad.stderr and "[-200, 200]" in bad.stderr,
+      bad.stderr)
+body = json.loads(run("sim", "lower-body-7", "--seconds", "2", "--set", "nodes.2.crystal_ppm=40", "--json").stdout)
+check(body["network"]["formed"] is True and body["network"]["channel"] == 15, body["network"])
+check(body["nodes"][1]["crystal_ppm"] == 40 and 0 < body["nodes"][1]["clock_error_ms"] <= 0.08, body["nodes"][1])
+check(body["nodes"][0]["crystal_ppm"] == 0 and body["nodes"][0]["clock_error_ms"] == 0, body["nodes"][0])
 bad = run("rangetest", "--distance", "9:3:1")
 check(bad.returncode == 2 and "A:B:STEP" in bad.stderr, bad.stderr)
 print("ok")

@@ -35,16 +35,14 @@ BodyNetworkConfig BodyNetworkConfigFromScenario(const Scenario& aScenario) {
   if (config.motion.Empty()) config.motion.steps.push_back(MotionStep{});  // stand still
   config.rateHz = static_cast<uint16_t>(body.rate);
   config.channel = static_cast<uint8_t>(aScenario.coordinator.channel);
+  config.channelMask = body.channelMask;
+  if (body.hasChannelModel) config.channelModel = aScenario.channel;
   config.txPowerDbm = static_cast<int8_t>(body.txPowerDbm);
   config.body.heightM = body.heightM;
   config.coordinator = Placement{SegmentOf(body.coordinatorSegment), ToEigen(body.coordinatorOffset)};
   config.kneeFromSeconds = body.measureFrom;
   for (size_t i = 0; i < body.nodes.size(); ++i) {
     const BodyNodeConfig& node = body.nodes[i];
-    if (node.crystalPpm != 0.0) {
-      throw ScenarioError("nodes." + std::to_string(i + 1) + ".crystal_ppm (line " + std::to_string(node.line) +
-                          "): a node clock error is not modelled by the body network yet; use 0");
-    }
     BodyNodeSpec spec;
     spec.label = node.label;
     spec.placement = Placement{SegmentOf(node.segment), ToEigen(node.offset)};
@@ -57,6 +55,7 @@ BodyNetworkConfig BodyNetworkConfigFromScenario(const Scenario& aScenario) {
                      : node.fusion == "madgwick" ? node::FusionAlgorithm::kMadgwick
                                                  : node::FusionAlgorithm::kRobust;
     spec.rxOffWhenIdle = node.rxOffWhenIdle;
+    spec.crystalPpm = node.crystalPpm;
     config.nodes.push_back(spec);
   }
   return config;

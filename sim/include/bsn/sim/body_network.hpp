@@ -46,6 +46,11 @@ struct BodyNodeResult {
   uint64_t framesSent = 0;       // MAC data frames the node sent (retries not counted)
   uint64_t macRetries = 0;
   uint32_t reboots = 0;          // node_reboot faults applied
+  double crystalPpm = 0.0;       // the node's clock error as configured
+  // Largest |decoded sample stamp - true time the sample was taken|: what
+  // the crystal error did to the times the host sees (no TimeSync in a
+  // nonbeacon network, issue 9).
+  double maxClockErrorMs = 0.0;
   double latencyP50Ms = 0.0;     // sample time to host receive time
   double latencyP99Ms = 0.0;
   // The node's last frame as the coordinator's node table holds it
@@ -69,6 +74,10 @@ struct BodyNetworkResult {
   double latencyP99Ms = 0.0;
   double channelUtilisation = 0.0;  // airtime of every frame on the coordinator's channel / sim time
   uint64_t airFrames = 0;
+  // The coordinator formed a network (false: every channel of its mask
+  // was above the ED limit, or it was off at the end) and on which channel.
+  bool formed = false;
+  uint8_t channel = 0;
   double kneeRmsErrorLeftDeg = 0.0;
   double kneeRmsErrorRightDeg = 0.0;
   size_t kneePairsLeft = 0;

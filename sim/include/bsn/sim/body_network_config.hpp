@@ -12,6 +12,7 @@
 #include "bsn/node/fusion/fusion_types.hpp"
 #include "bsn/sim/body/body_model.hpp"
 #include "bsn/sim/body/motion_script.hpp"
+#include "bsn/sim/scenario.hpp"
 
 namespace bsn::sim {
 
@@ -26,6 +27,9 @@ struct BodyNodeSpec {
   BodyStreamMode streamMode = BodyStreamMode::kOrientation;
   node::FusionAlgorithm algorithm = node::FusionAlgorithm::kRobust;
   bool rxOffWhenIdle = false;
+  // The node's crystal error (NodeDeviceConfig::crystalPpm): its sample
+  // period and sample stamps run on a clock (1 + ppm 1e-6) fast.
+  double crystalPpm = 0.0;
 };
 
 struct BodyNetworkConfig {
@@ -41,6 +45,12 @@ struct BodyNetworkConfig {
   MotionScript motion;
   uint16_t rateHz = 50;
   uint8_t channel = 15;
+  // The channels the coordinator may form on (bit k = channel k; it picks
+  // the quietest by ED scan) and the nodes scan for it. 0: only `channel`.
+  uint32_t channelMask = 0;
+  // The propagation model and receiver parameters; unset: the on-body CM3
+  // model with SimRadioConfig's receiver defaults.
+  std::optional<ChannelModelConfig> channelModel;
   int8_t txPowerDbm = 0;
   BodyDimensions body;
   std::vector<BodyNodeSpec> nodes;

@@ -27,6 +27,7 @@
 #include "bsn/nwk/nwk_data_service.hpp"
 #include "bsn/phy/medium.hpp"
 #include "bsn/phy/sim_radio.hpp"
+#include "bsn/sim/crystal_clock.hpp"
 #include "bsn/stack/virtual_scheduler.hpp"
 
 namespace bsn::sim {
@@ -99,6 +100,12 @@ struct NodeDeviceConfig {
   // below counters the coordinator has seen and is refused as a replay
   // (COUNTER_ERROR) until it passes them. nullptr: in memory.
   mac::NonVolatileStore* frameCounterStore = nullptr;
+  // --- crystal (scen, issue 8) ---
+  // The node's clock error: the application's time (sample timer, sample
+  // stamps, status and poll timers) runs at (1 + crystalPpm 1e-6) of true
+  // time from power-on (crystal_clock.hpp). The radio, MAC and NWK keep
+  // true time. 0: the application runs on the true scheduler itself.
+  double crystalPpm = 0.0;
 };
 
 class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObserver {
@@ -113,12 +120,15 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
         mNwk(aScheduler, mAdapter, mNwkRng),
         mAps(aScheduler, mNwk, mUplink),
         mNlme(aScheduler, mAdapter, mNwk, mNwkRng, *this),
-        mSensors(aTruth, aConfig.streamId + 2),
+        mLocalClock(aScheduler, aConfig.crystalPpm),
+        mLocalTruth(aTruth, mLocalClock),
+        mSensors(mLocalTruth, aConfig.streamId + 2),
         mPoll(mMac),
         mLink(mMac.Counters()),
-        mApp(aScheduler, mSensors, mUplink, mClock, mBoard, &mLink, &mPoll),
+        mApp(aConfig.crystalPpm != 0.0 ? static_cast<Scheduler&>(mLocalClock) : aScheduler, mSensors, mUplink, mClock, mBoard, &mLink, &mPoll),
         mRetryRng(aScheduler.CreateRng(aConfig.streamId + 3)),
-        mRetryTimer(aScheduler, &Timer::Member<NodeDevice, &NodeDevice::HandleRetryTimer>, this) {
+        mRetryTimer(aScheduler, &Timer::Member<NodeDevice, &NodeDevice::HandleRetryTimer>, this),
+        mKeySwitchTimer(aScheduler, &Timer::Member<NodeDevice, &NodeDevice::HandleKeySwitchTimer>, this) {
     mNwk.SetDataObserver(&mAps);
     mAdapter.Bind(mMac, mNlme, mNwk, nullptr);
     mUplink.Attach(mAps);
@@ -173,6 +183,8 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
   node::NodeApp& App() { return mApp; }
   const nwk::Nlme& Nlme() const { return mNlme; }
   const nwk::NwkDataService& Nwk() const { return mNwk; }
+  // The application's clock (crystal_clock.hpp).
+  const CrystalClock& LocalClock() const { return mLocalClock; }
 
   // nwk::NlmeObserver: the application runs while joined.
   void HandleNetworkFormed(Error) override {}
@@ -197,6 +209,10 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
   void HandleNetworkKeyInstalled() override {
     if (mJoined) mApp.Start();
   }
+  // A sleepy node may miss the Switch-Key broadcast: it switches by itself.
+  void HandleNextKeyHeld() override {
+    if (!mConfig.rxOnWhenIdle) mKeySwitchTimer.StartIn(coordinator::kNextKeySelfSwitchDelayUs);
+  }
   void HandleLeft(bool aRejoin) override {
     mJoined = false;
     mApp.Stop();
@@ -215,6 +231,7 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
   void HandleRetryTimer() {
     if (!mJoined && mWantJoined && Join() != Error::kNone) mRetryTimer.StartIn(kRetryMinUs);
   }
+  void HandleKeySwitchTimer() { (void)mJoiner.SwitchToNextKey(); }
 
   // Declaration order is construction order (each layer after what it calls).
   NodeDeviceConfig mConfig;
@@ -228,6 +245,8 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
   node::ApsUplink mUplink;
   nwk::ApsDataService mAps;
   nwk::Nlme mNlme;
+  CrystalClock mLocalClock;
+  LocalTimeTruth mLocalTruth;
   node::SimulatedSensorSource mSensors;
   node::LocalNetworkClock mClock;
   SimBoard mBoard;
@@ -236,6 +255,7 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
   node::NodeApp mApp;
   Rng mRetryRng;
   Timer mRetryTimer;
+  Timer mKeySwitchTimer;  // Sleepy node: the held next key becomes current (HandleNextKeyHeld).
   Error mSettingsStatus = Error::kNone;
   Error mSecurityStatus = Error::kNone;
   bool mWantJoined = false;

@@ -93,7 +93,7 @@ struct BodyNodeConfig {
   int rate = 0;                   // Hz; 0: the scenario's rate
   std::string stream = "orientation";  // orientation | raw | both
   std::string fusion = "robust";       // dcm | madgwick | robust
-  double crystalPpm = 0.0;
+  double crystalPpm = 0.0;  // node clock error, |ppm| <= kMaxCrystalPpm (crystal_clock.hpp)
   bool rxOffWhenIdle = false;
   int line = 0;  // where the table starts (error messages)
 };
@@ -109,6 +109,13 @@ struct BodyScenarioConfig {
   Vec3 coordinatorOffset{-0.10, 0.0, 0.05};
   std::vector<BodyNodeConfig> nodes;
   MotionScript motion;
+  // [coordinator] channels = [...] or channel = "auto": the channels the
+  // coordinator may form on (it picks the quietest, ZigBee formation) and
+  // the nodes scan. 0: the one channel of coordinator.channel.
+  uint32_t channelMask = 0;
+  // [channel_model] given: Scenario::channel (body defaults: on-body CM3
+  // with the body radios' receiver); absent: the on-body model as before.
+  bool hasChannelModel = false;
 };
 
 struct Scenario {
