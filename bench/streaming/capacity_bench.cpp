@@ -9,6 +9,7 @@
 #include <string>
 
 #include "bsn/app/delta_batch.hpp"
+#include "bsn/crypto/software_aes_engine.hpp"
 #include "bsn/mac/beacon/beacon_tracker.hpp"
 #include "bsn/mac/beacon/beacon_transmitter.hpp"
 #include "bsn/mac/beacon/bsn_stream_coordinator.hpp"
@@ -35,6 +36,10 @@ constexpr TimeUs kLatencyBoundUs = 100 * TimeUs{1000};
 constexpr double kDeliveryTarget = 0.999;
 constexpr TimeUs kNonbeaconBatchWindowUs = 50 * TimeUs{1000};  // nonbeacon: batch <= 50 ms of samples
 constexpr uint8_t kSecurityOctets = kBsnSecurityOverhead;
+// Secured runs: the network key (key id mode 0) and node k's extended address.
+constexpr uint8_t kNetworkKey[crypto::kAesKeySize] = {0x42, 0x53, 0x4e, 0x20, 0x63, 0x61, 0x70, 0x61,
+                                                      0x63, 0x69, 0x74, 0x79, 0x20, 0x6b, 0x65, 0x79};
+ExtendedAddress NodeExtendedAddress(uint32_t aIndex) { return 0x00124b0000001000ull + aIndex; }
 
 // A node's sampling: sample k is acquired at phase + k * period (simulator truth).
 struct SampleClock {
@@ -66,12 +71,18 @@ uint8_t BatchOctets(const BatchSizeModel& aSize, uint32_t aCount, bool aBurst = 
   return static_cast<uint8_t>(octets > 255 ? 255 : octets);
 }
 
+// Octets of node aNode's batch of aCount samples from aFirst: from the
+// measured trace when there is one, else the model.
+uint8_t NodeBatchOctets(const BatchSizeModel& aSize, uint32_t aNode, uint32_t aFirst, uint32_t aCount) {
+  if (aSize.trace != nullptr) return aSize.trace->NodeBatchOctets(aNode, aFirst, aCount);
+  return BatchOctets(aSize, aCount, IsBurst(aSize, aNode, aFirst));
+}
+
 // Most of aPending samples from aFirst that fit in aRoom octets (0: none).
 uint32_t SamplesThatFit(const BatchSizeModel& aSize, uint32_t aNode, uint32_t aFirst, uint32_t aPending,
                         size_t aRoom) {
-  const bool burst = IsBurst(aSize, aNode, aFirst);
-  uint32_t count = aPending;
-  while (count > 0 && BatchOctets(aSize, count, burst) > aRoom) --count;
+  uint32_t count = std::min(aPending, kMaxTraceBatch);
+  while (count > 0 && NodeBatchOctets(aSize, aNode, aFirst, count) > aRoom) --count;
   return count;
 }
 
@@ -79,7 +90,9 @@ uint32_t SamplesThatFit(const BatchSizeModel& aSize, uint32_t aNode, uint32_t aF
 // the size model (the capacity depends on the size, not on the values).
 uint8_t WriteBatchMsdu(const BatchSizeModel& aSize, uint32_t aNode, uint32_t aFirst, uint32_t aCount, uint8_t aPad,
                        uint8_t* aOut, size_t aRoom) {
-  const size_t length = static_cast<size_t>(BatchOctets(aSize, aCount, IsBurst(aSize, aNode, aFirst))) + aPad;
+  const uint8_t octets = NodeBatchOctets(aSize, aNode, aFirst, aCount);
+  if (octets == kTraceUnencodable) return 0;
+  const size_t length = static_cast<size_t>(octets) + aPad;
   if (length > aRoom || length < 6) return 0;
   std::memset(aOut, 0, length);
   std::memcpy(aOut, &aFirst, 4);
@@ -186,6 +199,7 @@ struct BsnCoordinatorNode : phy::RadioObserver, BsnStreamObserver {
   SchedulerClock clock;
   BeaconTransmitter beacons;
   BsnStreamCoordinator schedule;
+  crypto::SoftwareAesEngine aes;
   Tally& tally;
 };
 
@@ -239,7 +253,14 @@ struct BsnDeviceNode : phy::RadioObserver, BeaconTrackerObserver, BsnBatchSource
   uint32_t next = 0;
   uint32_t acquired = 0;
   bool started = false;
+  crypto::SoftwareAesEngine aes;
+  OutgoingFrameCounter frameCounter;
 };
+
+uint32_t AdmissionOctets(const BatchSizeTrace& aTrace, uint32_t aSamples, double aQuantile) {
+  const BatchSizeStats stats = MeasureBatchSizes(aTrace, aSamples);
+  return aQuantile >= 0.99 ? stats.p99 : aQuantile >= 0.90 ? stats.p90 : stats.p50;
+}
 
 BsnScheduleConfig BsnConfigFor(const CapacityRun& aRun) {
   BsnScheduleConfig config;
@@ -256,6 +277,17 @@ BsnStreamRequest BsnRequestFor(const CapacityRun& aRun) {
   request.headerOctets = aRun.size.headerOctets;
   request.firstSampleOctets = aRun.size.firstOctets;
   request.sampleOctets = aRun.size.deltaOctets;
+  if (aRun.size.trace != nullptr) {
+    // Admission on the measured quantile of the largest batch one interval
+    // closes: a model that gives exactly that size at that sample count
+    // (header + first sample fixed, whole octets per further sample, the
+    // rest in the first sample).
+    const uint32_t n = SamplesPerInterval(aRun.rateHz, aRun.beaconOrder);
+    const uint32_t typical = AdmissionOctets(*aRun.size.trace, n, aRun.size.admitQuantile);
+    request.headerOctets = 6;
+    request.sampleOctets = static_cast<uint8_t>(n > 1 && typical > 12 ? (typical - 12) / (n - 1) : 0);
+    request.firstSampleOctets = static_cast<uint8_t>(typical - 6 - (n - 1) * request.sampleOctets);
+  }
   return request;
 }
 
@@ -309,6 +341,7 @@ CapacityRunResult RunBsn(const CapacityRun& aRun) {
 
   const BsnScheduleConfig config = BsnConfigFor(aRun);
   BsnCoordinatorNode coordinator(scheduler, medium, config, tally);
+  if (config.secured) coordinator.schedule.EnableSecurity(coordinator.aes, kNetworkKey);
   const BsnStreamRequest request = BsnRequestFor(aRun);
   std::vector<std::unique_ptr<BsnDeviceNode>> devices;
   std::vector<uint32_t> ids{coordinator.radio.NodeId()};
@@ -330,6 +363,16 @@ CapacityRunResult RunBsn(const CapacityRun& aRun) {
     deviceConfig.guardUs = config.guardUs;
     deviceConfig.standardIfs = config.standardIfs;
     devices.back()->device.Configure(deviceConfig);
+    if (config.secured) {
+      // CCM* for real on every slot frame (ENC-MIC-32, implicit key).
+      BsnDeviceSecurity security;
+      security.aes = &devices.back()->aes;
+      std::memcpy(security.key, kNetworkKey, sizeof(kNetworkKey));
+      security.extendedAddress = NodeExtendedAddress(i);
+      security.frameCounter = &devices.back()->frameCounter;
+      devices.back()->device.SetSecurity(security);
+      IgnoreError(coordinator.schedule.SetStreamExtendedAddress(deviceConfig.shortAddress, NodeExtendedAddress(i)));
+    }
     devices.back()->tracker.Start(kPan, 0x0000, config.beaconOrder);
     ids.push_back(devices.back()->radio.NodeId());
   }
@@ -348,6 +391,8 @@ CapacityRunResult RunBsn(const CapacityRun& aRun) {
   }
   scheduler.RunUntil(base.end);
   for (auto& device : devices) result.retransmissions += device->device.Counters().retransmitted;
+  result.securityFailures = coordinator.schedule.Counters().securityFailures + coordinator.schedule.Counters().replayed;
+  for (auto& device : devices) result.securityFailures += device->device.Counters().securityErrors;
   base.Finish(result);
   return result;
 }
@@ -631,7 +676,9 @@ CapacityRunResult RunGts(const CapacityRun& aRun) {
 
 uint32_t BsnAdmissionLimit(const CapacityRun& aRun) {
   BsnSchedulePlan plan(BsnConfigFor(aRun));
-  const BsnStreamRequest request = BsnRequestFor(aRun);
+  CapacityRun run = aRun;
+  run.size.trace = run.size.traces ? &run.size.traces->For(run.rateHz) : nullptr;
+  const BsnStreamRequest request = BsnRequestFor(run);
   uint32_t admitted = 0;
   while (admitted < kBsnMaxStreams &&
          plan.Admit(static_cast<ShortAddress>(0x0100 + admitted), request).status == BsnAdmissionStatus::kAdmitted) {
@@ -674,6 +721,15 @@ BatchSizeModel DeltaBatchTypical() {
   return model;
 }
 
+BatchSizeModel DeltaBatchMeasured(const TraceSpec& aSpec) {
+  BatchSizeModel model = DeltaBatchTypical();  // sizes the nonbeacon and GTS frames' sample counts
+  model.burstEvery = 0;
+  model.traces = std::make_shared<BatchSizeTraceSet>(aSpec);
+  model.name = aSpec.body == TraceBody::kLowerBody7 ? "measured: lower-body-7 walking trace, admission on p90"
+                                                    : "measured: full-body-15 walking trace, admission on p90";
+  return model;
+}
+
 const char* StreamMacModeName(StreamMacMode aMode) {
   switch (aMode) {
     case StreamMacMode::kNonbeacon: return "nonbeacon";
@@ -684,12 +740,14 @@ const char* StreamMacModeName(StreamMacMode aMode) {
 }
 
 CapacityRunResult RunCapacity(const CapacityRun& aRun) {
-  switch (aRun.mode) {
-    case StreamMacMode::kBsn: return RunBsn(aRun);
-    case StreamMacMode::kGts: return RunGts(aRun);
+  CapacityRun run = aRun;
+  run.size.trace = run.size.traces ? &run.size.traces->For(run.rateHz) : nullptr;
+  switch (run.mode) {
+    case StreamMacMode::kBsn: return RunBsn(run);
+    case StreamMacMode::kGts: return RunGts(run);
     case StreamMacMode::kNonbeacon: break;
   }
-  return RunNonbeacon(aRun);
+  return RunNonbeacon(run);
 }
 
 bool MeetsTarget(const CapacityRunResult& aResult) {
@@ -755,6 +813,19 @@ CapacityPoint FindCapacity(StreamMacMode aMode, uint32_t aRateHz, double aFrameE
 
 namespace {
 
+std::string SizeSource(const BatchSizeModel& aSize) {
+  char text[256];
+  if (aSize.traces) {
+    const TraceSpec& spec = aSize.traces->Spec();
+    std::snprintf(text, sizeof(text), "trace %s %s (slot-form delta batches of the fused orientation), admission on p%.0f",
+                  TraceBodyName(spec.body), sim::MotionKindName(spec.motion), aSize.admitQuantile * 100.0);
+  } else {
+    std::snprintf(text, sizeof(text), "model %u + %u + (n-1)*%u octets (%s)", aSize.headerOctets, aSize.firstOctets,
+                  aSize.deltaOctets, aSize.name);
+  }
+  return text;
+}
+
 void PrintAssumptions(const CapacityBenchOptions& aOptions, std::ostream& aOut) {
   const BatchSizeModel& size = aOptions.size;
   const BsnScheduleConfig config;
@@ -762,8 +833,8 @@ void PrintAssumptions(const CapacityBenchOptions& aOptions, std::ostream& aOut) 
   std::snprintf(line, sizeof(line),
                 "# assumptions: one channel (2.4 GHz O-QPSK), all links 60 dB path loss (SINR errors negligible), random\n"
                 "#   frame loss at the stated frame error rate on every frame (beacons and ACKs included), seed %llu;\n"
-                "#   orientation batch of n samples = %u + %u + (n-1)*%u octets (%s); secured = +%u octets\n"
-                "#   per frame (aux header with key id mode 1 + MIC-32); %.0f s warm-up, samples acquired in the next\n"
+                "#   batch sizes: %s; secured = +%u octets\n"
+                "#   per frame (aux header with key id mode 0 + MIC-32, CCM* applied); %.0f s warm-up, samples acquired in the next\n"
                 "#   %.0f s counted, 1 s drain; target >= 99.9 %% delivered once and p99 latency (acquisition to the\n"
                 "#   coordinator MAC, undelivered = infinite) <= 100 ms; bisection on the node count.\n"
                 "#   nonbeacon: bsn::mac::Mac unslotted CSMA-CA with ACK, <= 50 ms of samples per frame; default PIB (4 backoffs,\n"
@@ -774,8 +845,7 @@ void PrintAssumptions(const CapacityBenchOptions& aOptions, std::ostream& aOut) 
                 "#   group ACK in the next beacon, ring of %u batches; node count capped by admission control.\n"
                 "#   gts: BO = SO = 2, one transmit GTS per node by GTS request (<= 7), the interval's batch in it, no ACK\n"
                 "#   (the GTS pieces have none yet). max_nodes 0: the figures are those of the 1-node run.\n",
-                static_cast<unsigned long long>(aOptions.seed), size.headerOctets, size.firstOctets, size.deltaOctets,
-                size.name, kBsnSecurityOverhead, 2.0, aOptions.seconds, config.finalCapSlot,
+                static_cast<unsigned long long>(aOptions.seed), SizeSource(size).c_str(), kBsnSecurityOverhead, 2.0, aOptions.seconds, config.finalCapSlot,
                 static_cast<long long>(config.guardUs), kBsnRingDepth);
   aOut << line;
 }
@@ -811,7 +881,7 @@ int PrintCapacityBench(const CapacityBenchOptions& aOptions, bool aJson, std::os
       }
     }
   }
-  char line[512];
+  char line[1024];
   if (aJson) {
     aOut << "[";
     for (size_t i = 0; i < points.size(); ++i) {
@@ -819,12 +889,14 @@ int PrintCapacityBench(const CapacityBenchOptions& aOptions, bool aJson, std::os
       std::snprintf(line, sizeof(line),
                     "%s\n  {\"mac_mode\": \"%s\", \"rate_hz\": %u, \"frame_error_rate\": %.3f, \"secured\": %s, "
                     "\"max_nodes\": %u, \"delivery_ratio\": %.5f, \"p99_latency_ms\": %.2f, \"channel_utilisation\": %.4f, "
-                    "\"beacon_order\": %d, \"slot_gap\": \"%s\", \"csma\": \"%s\", \"virtual_seconds\": %.1f, \"runs\": %u}",
+                    "\"beacon_order\": %d, \"slot_gap\": \"%s\", \"csma\": \"%s\", \"virtual_seconds\": %.1f, \"runs\": %u, "
+                    "\"size_source\": \"%s\"}",
                     i == 0 ? "" : ",", StreamMacModeName(p.mode), p.rateHz, p.frameErrorRate, p.secured ? "true" : "false",
                     p.maxNodes, p.atMax.deliveryRatio, std::isfinite(p.atMax.p99LatencyMs) ? p.atMax.p99LatencyMs : -1.0,
                     p.atMax.channelUtilisation, p.mode == StreamMacMode::kBsn ? p.beaconOrder : 15,
                     p.mode != StreamMacMode::kBsn ? "-" : p.standardIfs ? "lifs" : "turnaround",
-                    p.mode != StreamMacMode::kNonbeacon ? "-" : p.tunedCsma ? "tuned" : "default", aOptions.seconds, p.runs);
+                    p.mode != StreamMacMode::kNonbeacon ? "-" : p.tunedCsma ? "tuned" : "default", aOptions.seconds, p.runs,
+                    aOptions.size.traces ? "trace" : "model");
       aOut << line;
     }
     aOut << "\n]\n";

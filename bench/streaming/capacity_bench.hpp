@@ -6,9 +6,12 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
+
+#include "batch_size_trace.hpp"
 
 namespace bsn::bench {
 
@@ -30,6 +33,14 @@ struct BatchSizeModel {
   // period and time, mac/beacon/bsn_slot_batch.hpp); 0: the full message.
   uint8_t omittedHeaderOctets = 0;
   const char* name = "compact";
+  // Trace-driven (the default, DeltaBatchMeasured): every batch's octets
+  // come from the measured trace of the run's rate (node k on segment
+  // k mod segments, own phase offset), and admission sizes the slot on the
+  // admitQuantile of the measured ceil(rate x BI)-sample batches; the fields
+  // above then only size the nonbeacon and GTS frames' sample counts.
+  std::shared_ptr<BatchSizeTraceSet> traces;
+  double admitQuantile = 0.90;
+  const BatchSizeTrace* trace = nullptr;  // resolved by RunCapacity for its rate
 };
 
 // The app profile's OrientationDeltaBatch at its worst case
@@ -43,6 +54,9 @@ BatchSizeModel DeltaBatchWorstCase();
 // sample at 50-200 Hz, header included), with 1 batch in 30 at the worst
 // case (6 per sample: an assumption, not measured) to exercise the overflow rule.
 BatchSizeModel DeltaBatchTypical();
+// The default: measured slot-form batches of the full-body-15 walking
+// trace (batch_size_trace.hpp), admission on their p90.
+BatchSizeModel DeltaBatchMeasured(const TraceSpec& aSpec = TraceSpec{});
 // The same with the full 20-octet header (no slot form).
 BatchSizeModel DeltaBatchTypicalFullHeader();
 // The compact model of docs/streaming.md (6 + 8 + 4 (n - 1)).
@@ -60,7 +74,7 @@ struct CapacityRun {
   uint8_t beaconOrder = 2;  // bsn
   bool standardIfs = false;  // bsn: aTurnaroundTime after each slot frame (true: LIFS)
   bool tunedCsma = false;   // nonbeacon: macMaxCSMABackoffs 5, macMaxBE 8, macMaxFrameRetries 7
-  BatchSizeModel size = DeltaBatchTypical();
+  BatchSizeModel size = DeltaBatchMeasured();
 };
 
 struct CapacityRunResult {
@@ -78,6 +92,8 @@ struct CapacityRunResult {
   uint64_t noAck = 0;
   uint64_t channelAccessFailures = 0;
   uint64_t queueOverflows = 0;
+  // bsn secured: slot frames refused by CCM* or the replay check, or not sent for want of keys (0 expected).
+  uint64_t securityFailures = 0;
 };
 
 CapacityRunResult RunCapacity(const CapacityRun& aRun);
@@ -110,7 +126,7 @@ struct CapacityBenchOptions {
   bool tunedCsma = true;      // also report nonbeacon with the PIB's maximum backoffs and retries
   double seconds = 6.0;
   uint64_t seed = 1;
-  BatchSizeModel size = DeltaBatchTypical();
+  BatchSizeModel size = DeltaBatchMeasured();
 };
 
 // Table with assumptions, or a JSON array of {mac_mode, rate_hz,

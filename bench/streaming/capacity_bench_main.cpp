@@ -1,7 +1,8 @@
 // Standalone runner: bench_streaming_capacity [--json] [--seconds S] [--seed N]
-//                    [--compact | --full-header | --worst-case] (the docs' compact size model, the typical
-//                    delta batch with its full header, or every batch at the full delta batch's worst case,
-//                    instead of the typical slot-form delta batch with 1 in 30 at the worst case)
+//                    [--compact | --typical | --full-header | --worst-case] (the docs' compact size model, the
+//                    synthetic slot-form model with 1 batch in 30 at the worst case, the typical delta batch with
+//                    its full header, or every batch at the full delta batch's worst case, instead of the measured
+//                    full-body walking trace) [--lower-body] (the lower-body-7 trace) [--admit p50|p90|p99]
 //                    [--mode bsn|nonbeacon --rate HZ --fer P --nodes N [--bo 1|2] [--secured]]  (one run)
 #include <cstdlib>
 #include <cstring>
@@ -34,6 +35,18 @@ int main(int aArgc, char** aArgv) {
     } else if (arg == "--nodes" && hasValue) {
       one.nodes = static_cast<uint32_t>(std::atoi(aArgv[++i]));
       single = true;
+    } else if (arg == "--typical") {
+      options.size = bsn::bench::DeltaBatchTypical();
+      one.size = options.size;
+    } else if (arg == "--lower-body") {
+      bsn::bench::TraceSpec spec;
+      spec.body = bsn::bench::TraceBody::kLowerBody7;
+      options.size = bsn::bench::DeltaBatchMeasured(spec);
+      one.size = options.size;
+    } else if (arg == "--admit" && hasValue) {
+      const std::string quantile = aArgv[++i];
+      options.size.admitQuantile = quantile == "p50" ? 0.5 : quantile == "p99" ? 0.99 : 0.9;
+      one.size.admitQuantile = options.size.admitQuantile;
     } else if (arg == "--compact") {
       options.size = bsn::bench::CompactModel();
       one.size = options.size;
@@ -63,7 +76,7 @@ int main(int aArgc, char** aArgv) {
                  : mode == "gts"     ? bsn::bench::StreamMacMode::kGts
                                      : bsn::bench::StreamMacMode::kBsn;
     } else {
-      std::cerr << "usage: bench_streaming_capacity [--json] [--seconds S] [--seed N] [--compact|--full-header|--worst-case] [--burst-every N] [--mode M --rate HZ --fer P --nodes N [--bo 1|2] [--lifs] [--secured]]\n";
+      std::cerr << "usage: bench_streaming_capacity [--json] [--seconds S] [--seed N] [--compact|--typical|--full-header|--worst-case] [--lower-body] [--admit p50|p90|p99] [--burst-every N] [--mode M --rate HZ --fer P --nodes N [--bo 1|2] [--lifs] [--secured]]\n";
       return 2;
     }
   }
@@ -78,7 +91,7 @@ int main(int aArgc, char** aArgv) {
               << r.shortfallMs << " ms, samples " << r.samples << " delivered " << r.delivered << " ratio "
               << r.deliveryRatio << " p99 " << r.p99LatencyMs << " ms util " << r.channelUtilisation << " retx "
               << r.retransmissions << " dup " << r.duplicates << " no_ack " << r.noAck << " channel_access "
-              << r.channelAccessFailures << " queue_full " << r.queueOverflows << (bsn::bench::MeetsTarget(r) ? " PASS" : " FAIL") << "\n";
+              << r.channelAccessFailures << " queue_full " << r.queueOverflows << " security_failures " << r.securityFailures << (bsn::bench::MeetsTarget(r) ? " PASS" : " FAIL") << "\n";
     return 0;
   }
   return bsn::bench::PrintCapacityBench(options, json, std::cout);

@@ -2,7 +2,7 @@
 # payload layout, admission, slots on air, group ACK and retransmission,
 # resynchronisation, frame error injection, tshark, capacity smoke.
 bsn_add_test(streaming_test
-  SOURCES bsn_schedule_test.cpp bsn_stream_air_test.cpp frame_error_test.cpp tshark_stream_test.cpp
+  SOURCES bsn_schedule_test.cpp bsn_stream_air_test.cpp bsn_secured_air_test.cpp frame_error_test.cpp tshark_stream_test.cpp
   LIBS bsn_mac_beacon bsn_stack_sim)
 
 # Slot-frame batches rebuilt into the app profile's OrientationDeltaBatch.
@@ -12,5 +12,5 @@ bsn_add_test(streaming_slot_batch_test
 
 # One point of `bsn bench capacity` (the bench itself is bench/streaming/).
 bsn_add_test(streaming_capacity_smoke_test
-  SOURCES capacity_smoke_test.cpp
+  SOURCES capacity_smoke_test.cpp batch_size_trace_test.cpp
   LIBS bsn_streaming_bench)

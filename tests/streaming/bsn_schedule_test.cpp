@@ -193,18 +193,19 @@ TEST(BsnAdmission, SecurityOverheadCostsSlots) {
   config.secured = true;
   BsnSchedulePlan plan(config);
   const BsnStreamRequest request{100, 6, 8, 4};
-  // MPDU 47 + 10 (aux header 6 with key id mode 1, MIC-32 4) = 57:
-  // 63 * 32 + 640 + 32 = 2688 us; (61248 - 7680) / 2688 = 19.9 -> 17 nodes.
+  // MPDU 47 + 9 (aux header 5 with key id mode 0, MIC-32 4) = 56:
+  // 62 * 32 + 640 + 32 = 2656 us; (61248 - 7680) / 2656 = 20.2 -> 20 slots,
+  // 2 for retransmissions -> 18 nodes.
   uint16_t admitted = 0;
   BsnAdmission last;
   while ((last = plan.Admit(static_cast<ShortAddress>(0x0100 + admitted), request)).status ==
          BsnAdmissionStatus::kAdmitted) {
-    EXPECT_EQ(last.slotUs, 2688);
+    EXPECT_EQ(last.slotUs, 2656);
     ++admitted;
   }
-  EXPECT_EQ(admitted, 17);
+  EXPECT_EQ(admitted, 18);
   EXPECT_EQ(last.status, BsnAdmissionStatus::kSuperframeFull);
-  EXPECT_EQ(last.shortfallUs, 7680 + 20 * 2688 - 61248);
+  EXPECT_EQ(last.shortfallUs, 7680 + 21 * 2656 - 61248);
 }
 
 TEST(BsnAdmission, RefusesBadRequestsAndOversizeBatches) {

@@ -10,19 +10,26 @@
 #include <memory>
 #include <vector>
 
+#include "bsn/crypto/software_aes_engine.hpp"
 #include "bsn/mac/beacon/beacon_tracker.hpp"
 #include "bsn/mac/beacon/beacon_transmitter.hpp"
 #include "bsn/mac/beacon/bsn_stream_coordinator.hpp"
 #include "bsn/mac/beacon/bsn_stream_device.hpp"
 #include "bsn/mac/frame.hpp"
 #include "bsn/phy/medium.hpp"
+#include "bsn/mac/security/frame_counter.hpp"
 #include "bsn/phy/sim_radio.hpp"
+#include "bsn/stack/crc16.hpp"
 #include "bsn/stack/virtual_scheduler.hpp"
 
 namespace bsn::mac::test {
 
 constexpr PanId kStreamPan = 0x0b5e;
 constexpr uint8_t kStreamChannel = 20;
+// The network key of a secured star and the nodes' extended addresses.
+constexpr uint8_t kStreamKey[16] = {0xc0, 0xc1, 0xc2, 0xc3, 0xc4, 0xc5, 0xc6, 0xc7,
+                                    0xc8, 0xc9, 0xca, 0xcb, 0xcc, 0xcd, 0xce, 0xcf};
+inline ExtendedAddress StreamNodeExtended(size_t aIndex) { return 0x00124b0000000100ull + aIndex; }
 
 struct Delivery {
   uint8_t stream;
@@ -76,6 +83,19 @@ struct StreamCoordinator : phy::RadioObserver, BsnStreamObserver {
         drop(frame)) {
       return;
     }
+    if (tamper) {
+      // An attacker's copy: changed octets, FCS recomputed so only CCM* can tell.
+      std::vector<uint8_t> psdu(aFrame.psdu, aFrame.psdu + aFrame.length);
+      if (tamper(psdu)) {
+        const uint16_t fcs = Crc16Itu(psdu.data(), psdu.size() - 2);
+        psdu[psdu.size() - 2] = static_cast<uint8_t>(fcs);
+        psdu[psdu.size() - 1] = static_cast<uint8_t>(fcs >> 8);
+        phy::RxFrame copy = aFrame;
+        copy.psdu = psdu.data();
+        (void)schedule.HandleRxFrame(copy);
+        return;
+      }
+    }
     (void)schedule.HandleRxFrame(aFrame);
   }
   void HandleCcaDone(bool) override {}
@@ -111,6 +131,8 @@ struct StreamCoordinator : phy::RadioObserver, BsnStreamObserver {
   BeaconTransmitter beacons;
   BsnStreamCoordinator schedule;
   std::function<bool(const Frame&)> drop;  // true: the coordinator does not hear this data frame
+  std::function<bool(std::vector<uint8_t>&)> tamper;  // true: it hears the changed PSDU instead
+  crypto::SoftwareAesEngine aes;
   std::vector<Delivery> deliveries;
   std::vector<Lost> lost;
 };
@@ -179,6 +201,8 @@ struct StreamNode : phy::RadioObserver, BeaconTrackerObserver, BsnBatchSource {
   uint32_t beaconsSeen = 0;
   uint32_t syncLosses = 0;
   std::function<bool(uint32_t)> dropBeacon;  // by beacon count at this node
+  crypto::SoftwareAesEngine aes;
+  OutgoingFrameCounter frameCounter;
 };
 
 inline BsnStreamRequest OrientationRequest(uint16_t aRateHz) {
@@ -195,6 +219,7 @@ struct StreamStar {
       : config(aConfig), scheduler(aSeed), medium(scheduler, aSeed) {
     medium.AddObserver(&air);
     coordinator = std::make_unique<StreamCoordinator>(scheduler, medium, config);
+    if (config.secured) coordinator->schedule.EnableSecurity(coordinator->aes, kStreamKey);
     for (size_t i = 0; i < aNodes; ++i) {
       nodes.push_back(std::make_unique<StreamNode>(scheduler, medium, static_cast<uint32_t>(i), aRateHz,
                                                    config.beaconOrder));
@@ -205,6 +230,17 @@ struct StreamStar {
       device.shortAddress = static_cast<ShortAddress>(0x0100 + i);
       device.stream = admissions.back().stream;
       nodes.back()->device.Configure(device);
+      if (config.secured) {
+        // The network key on both sides (key id mode 0), the node's
+        // extended address for the nonce.
+        BsnDeviceSecurity security;
+        security.aes = &nodes.back()->aes;
+        std::memcpy(security.key, kStreamKey, sizeof(kStreamKey));
+        security.extendedAddress = StreamNodeExtended(i);
+        security.frameCounter = &nodes.back()->frameCounter;
+        nodes.back()->device.SetSecurity(security);
+        (void)coordinator->schedule.SetStreamExtendedAddress(device.shortAddress, StreamNodeExtended(i));
+      }
       nodes.back()->tracker.Start(kStreamPan, 0x0000, config.beaconOrder);
     }
     std::vector<uint32_t> ids{coordinator->radio.NodeId()};

@@ -12,6 +12,9 @@ namespace {
 
 CapacityRun Point(uint32_t aNodes) {
   CapacityRun run;
+  // The bench's measured size trace, recorded once for every point.
+  static const BatchSizeModel kMeasured = DeltaBatchMeasured();
+  run.size = kMeasured;
   run.mode = StreamMacMode::kBsn;
   run.rateHz = 60;
   run.frameErrorRate = 0.01;

@@ -69,6 +69,11 @@ std::vector<BenchEntry> AllBenchmarks() {
                      [](const BenchArgs& aArgs, std::ostream& aOut) {
                        return bench::PrintCapacityBench(bench::CapacityBenchOptions{}, aArgs.json, aOut);
                      }});
+  // bench/streaming (issue 9): the measured slot-form batch sizes the capacity bench is driven by.
+  entries.push_back({"batch-sizes", "slot-form orientation delta batch sizes of the fused body motion per rate and BO (mean, p50, p90, p99, max)",
+                     [](const BenchArgs& aArgs, std::ostream& aOut) {
+                       return bench::PrintBatchSizeBench(bench::BatchSizeBenchOptions{}, aArgs.json, aOut);
+                     }});
   // bench/soak (issue 10): 24 nodes for 1 simulated hour, host memory at start and end.
   entries.push_back({"soak", "24 nodes for 1 simulated hour into the host SDK; memory growth within its bound",
                      [](const BenchArgs& aArgs, std::ostream& aOut) {

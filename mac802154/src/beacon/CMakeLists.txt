@@ -14,4 +14,4 @@ bsn_core_library(bsn_mac_beacon
   bsn_stream_device.cpp
   bsn_slot_batch.cpp
 )
-target_link_libraries(bsn_mac_beacon PUBLIC bsn_mac)
+target_link_libraries(bsn_mac_beacon PUBLIC bsn_mac bsn_mac_security bsn_crypto)

@@ -3,6 +3,8 @@
 #include <cstring>
 
 #include "bsn/mac/frame.hpp"
+#include "bsn/mac/security/frame_ccm.hpp"
+#include "bsn/mac/security/frame_counter.hpp"
 #include "bsn/phy/phy_constants.hpp"
 
 namespace bsn::mac {
@@ -37,6 +39,44 @@ Error BsnStreamCoordinator::Release(ShortAddress aAddress) {
   return Error::kNone;
 }
 
+void BsnStreamCoordinator::EnableSecurity(crypto::AesEngine& aAes, const uint8_t aKey[crypto::kAesKeySize]) {
+  mAes = &aAes;
+  std::memcpy(mKey, aKey, sizeof(mKey));
+}
+
+Error BsnStreamCoordinator::SetStreamExtendedAddress(ShortAddress aAddress, ExtendedAddress aExtended) {
+  const uint8_t stream = mPlan.StreamOf(aAddress);
+  if (stream == kBsnNoOwner) return Error::kNotFound;
+  mStreams[stream].haveExtended = true;
+  mStreams[stream].extended = aExtended;
+  return Error::kNone;
+}
+
+bool BsnStreamCoordinator::Unsecure(uint8_t aStream, MutableByteView aPsdu, Frame& aFrame) {
+  StreamState& state = mStreams[aStream];
+  // Only what the schedule announces: ENC-MIC-32 under the implicit key.
+  if (!aFrame.securityEnabled || aFrame.security.level != SecurityLevel::kEncMic32 ||
+      aFrame.security.keyIdMode != KeyIdMode::kImplicit || mAes == nullptr || !state.haveExtended) {
+    ++mCounters.securityFailures;
+    return false;
+  }
+  // 7.5.8.2.3: a frame counter of 0xffffffff, or one below the next the
+  // device descriptor expects, is a COUNTER_ERROR (checked before the MIC;
+  // the descriptor moves on only after the MIC passed).
+  const uint32_t counter = aFrame.security.frameCounter;
+  if (counter == OutgoingFrameCounter::kExhausted || (state.counterSeen && counter <= state.lastCounter)) {
+    ++mCounters.replayed;
+    return false;
+  }
+  if (UnsecureFrame(*mAes, mKey, state.extended, aPsdu, aFrame) != Error::kNone) {
+    ++mCounters.securityFailures;
+    return false;
+  }
+  state.counterSeen = true;
+  state.lastCounter = counter;
+  return true;
+}
+
 uint8_t BsnStreamCoordinator::SlotAt(TimeUs aShrStart) const {
   if (mCurrentBeaconShr == kTimeNever || mCurrent.slotLengthUnits == 0) return kBsnNoOwner;
   const TimeUs offset = aShrStart - mCurrentBeaconShr - mCurrent.SlotOffsetUs(0) + kSlotToleranceUs;
@@ -46,8 +86,12 @@ uint8_t BsnStreamCoordinator::SlotAt(TimeUs aShrStart) const {
 }
 
 bool BsnStreamCoordinator::HandleRxFrame(const phy::RxFrame& aFrame) {
+  // A copy: a secured frame is decrypted in place.
+  uint8_t psdu[phy::kMaxPsduLength];
+  const uint8_t length = aFrame.length < sizeof(psdu) ? aFrame.length : static_cast<uint8_t>(sizeof(psdu));
+  std::memcpy(psdu, aFrame.psdu, length);
   Frame frame;
-  const Error error = ParseFrame(ByteView(aFrame.psdu, aFrame.length), frame);
+  const Error error = ParseFrame(ByteView(psdu, length), frame);
   if (!frame.IsData() || !frame.dst.IsNone() || !frame.src.IsShort()) return false;
   if (error == Error::kBadFcs) {
     ++mCounters.badFcs;
@@ -59,6 +103,13 @@ bool BsnStreamCoordinator::HandleRxFrame(const phy::RxFrame& aFrame) {
     ++mCounters.unknownSource;
     return true;
   }
+  // Verified before anything counts: a forged or replayed frame neither
+  // marks its slot received (so no group ACK) nor enters the reorder pool.
+  const bool secured = mPlan.Config().secured;
+  if (secured ? !Unsecure(stream, MutableByteView(psdu, length), frame) : frame.securityEnabled) {
+    if (!secured) ++mCounters.securityFailures;
+    return true;
+  }
   ++mCounters.frames;
   const uint8_t slot = SlotAt(aFrame.sfdTime - kSfdAfterShrStartUs);
   if (slot == kBsnNoOwner || mCurrent.OwnerOf(slot) != stream) {
@@ -68,11 +119,7 @@ bool BsnStreamCoordinator::HandleRxFrame(const phy::RxFrame& aFrame) {
     if (slot >= mCurrent.retxSlots) mStreams[stream].dataSeen = true;
   }
   mStreams[stream].pending = frame.framePending;
-  ByteView msdu = frame.payload;
-  // A secured schedule's frames carry the security overhead at the end
-  // (see BsnDeviceConfig::padForSecurity).
-  if (mCurrent.secured && msdu.size >= kBsnSecurityOverhead) msdu.size -= kBsnSecurityOverhead;
-  Accept(stream, frame.sequence, msdu);
+  Accept(stream, frame.sequence, frame.payload);
   return true;
 }
 

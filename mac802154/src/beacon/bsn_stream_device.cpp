@@ -4,6 +4,7 @@
 
 #include "bsn/mac/beacon/beacon_transmitter.hpp"
 #include "bsn/mac/frame.hpp"
+#include "bsn/mac/security/frame_ccm.hpp"
 #include "bsn/phy/phy_constants.hpp"
 #include "bsn/stack/byte_writer.hpp"
 
@@ -57,7 +58,7 @@ void BsnStreamDevice::HandleBeacon(const TrackedBeacon& aBeacon) {
   mPredicted = 0;
   mSentCount = 0;
   for (uint8_t i = 0; i < mRingCount; ++i) mRing[i].sentThisSuperframe = false;
-  mSecured = schedule.secured && mConfig.padForSecurity;
+  mSecured = schedule.secured;
   mSlotRoom = BsnSlotMsduCapacity(schedule.SlotLengthUs(), schedule.secured, mConfig.guardUs, mConfig.standardIfs);
   mBeaconIntervalUs = SuperframeTiming(aBeacon.superframe.beaconOrder, aBeacon.superframe.superframeOrder)
                           .BeaconIntervalUs();
@@ -122,10 +123,6 @@ bool BsnStreamDevice::Transmit(const Batch& aBatch, uint8_t aSlot, bool aRetrans
   for (uint8_t i = 0; i < mRingCount; ++i) {
     if (&mRing[i] != &aBatch && !mRing[i].sentThisSuperframe) ++others;
   }
-  uint8_t msdu[kBsnMaxMsdu] = {};
-  std::memcpy(msdu, aBatch.msdu, aBatch.length);
-  const uint8_t length = static_cast<uint8_t>(aBatch.length + (mSecured ? kBsnSecurityOverhead : 0));
-
   Frame frame;
   frame.type = static_cast<uint8_t>(FrameType::kData);
   frame.sequence = aBatch.sequence;  // the batch sequence: a resend keeps it (7.5.6.1)
@@ -133,11 +130,35 @@ bool BsnStreamDevice::Transmit(const Batch& aBatch, uint8_t aSlot, bool aRetrans
   frame.dst = MacAddress::None();    // to the PAN coordinator (7.5.6.2)
   frame.srcPanId = mConfig.panId;
   frame.src = MacAddress::Short(mConfig.shortAddress);
-  frame.payload = ByteView(msdu, length);
+  frame.payload = ByteView(aBatch.msdu, aBatch.length);
   uint8_t psdu[phy::kMaxPsduLength];
-  ByteWriter writer(psdu, sizeof(psdu));
-  if (WriteFrame(frame, writer) != Error::kNone) return false;
-  if (mRadio.Transmit(psdu, static_cast<uint8_t>(writer.Length())) != Error::kNone) return false;
+  size_t psduLength = 0;
+  if (mSecured) {
+    // Every transmission is a new secured frame with the next frame counter
+    // (a resend too: the coordinator's replay check wants it increasing);
+    // the batch sequence in the MHR is what identifies the batch.
+    uint32_t counter = 0;
+    if (mSecurity.aes == nullptr || mSecurity.frameCounter == nullptr ||
+        mSecurity.frameCounter->Allocate(counter) != Error::kNone) {
+      ++mCounters.securityErrors;
+      return false;
+    }
+    frame.securityEnabled = true;
+    frame.version = FrameVersion::k2006;
+    frame.security.level = SecurityLevel::kEncMic32;
+    frame.security.keyIdMode = KeyIdMode::kImplicit;
+    frame.security.frameCounter = counter;
+    if (WriteSecuredFrame(*mSecurity.aes, mSecurity.key, mSecurity.extendedAddress, frame,
+                          MutableByteView(psdu, sizeof(psdu)), psduLength) != Error::kNone) {
+      ++mCounters.securityErrors;
+      return false;
+    }
+  } else {
+    ByteWriter writer(psdu, sizeof(psdu));
+    if (WriteFrame(frame, writer) != Error::kNone) return false;
+    psduLength = writer.Length();
+  }
+  if (mRadio.Transmit(psdu, static_cast<uint8_t>(psduLength)) != Error::kNone) return false;
   mInFlight = true;
   mSent[mSentCount++] = SentRecord{aSlot, aBatch.sequence};
   if (aRetransmission) ++mCounters.retransmitted;

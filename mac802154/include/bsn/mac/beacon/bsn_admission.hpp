@@ -21,9 +21,11 @@ namespace bsn::mac {
 // destination: frames to the PAN coordinator, 7.2.1.1.6), FCS 2.
 constexpr uint8_t kBsnPhyOverhead = 6;
 constexpr uint8_t kBsnMacOverhead = 9;
-// MAC security with key identifier mode 1 (7.6.2): security control 1 +
-// frame counter 4 + key index 1, plus the 4-octet MIC of ENC-MIC-32.
-constexpr uint8_t kBsnSecurityOverhead = 10;
+// MAC security of a secured schedule's frames: ENC-MIC-32 (level 5) with
+// key identifier mode 0 (implicit key, 7.6.2.2.2: the network key the
+// coordinator and its nodes share), so the auxiliary header is security
+// control 1 + frame counter 4 (7.6.2, Figure 95), plus the 4-octet MIC.
+constexpr uint8_t kBsnSecurityOverhead = 9;
 constexpr uint8_t kBsnMaxMsdu = 127 - kBsnMacOverhead;  // unsecured
 constexpr uint8_t kBsnRingDepth = 8;  // batches a node keeps until acknowledged
 

@@ -8,9 +8,11 @@
 
 #include <cstdint>
 
+#include "bsn/crypto/aes_engine.hpp"
 #include "bsn/mac/beacon/beacon_transmitter.hpp"
 #include "bsn/mac/beacon/bsn_admission.hpp"
 #include "bsn/mac/beacon/bsn_schedule_payload.hpp"
+#include "bsn/mac/frame.hpp"
 #include "bsn/mac/mac_address.hpp"
 #include "bsn/phy/radio.hpp"
 #include "bsn/stack/bytes.hpp"
@@ -40,6 +42,9 @@ struct BsnCoordinatorCounters {
   uint32_t badFcs = 0;         // data frames with a bad FCS (dropped)
   uint32_t unknownSource = 0;  // data frames from a node not admitted (dropped)
   uint32_t retxGranted = 0;    // retransmission slots given to a node
+  // Secured schedule: frames dropped before the reorder pool (never acked).
+  uint32_t securityFailures = 0;  // unsecured / wrong level or key id mode / MIC mismatch / no key or address
+  uint32_t replayed = 0;          // frame counter not above the last one accepted from that node (7.5.8.2.3)
 };
 
 constexpr uint8_t kBsnReorderPool = 64;  // out-of-order batches held, all streams together
@@ -53,6 +58,14 @@ class BsnStreamCoordinator : public BeaconContent {
   BsnAdmission Admit(ShortAddress aAddress, const BsnStreamRequest& aRequest);
   [[nodiscard]] Error Release(ShortAddress aAddress);
   const BsnSchedulePlan& Plan() const { return mPlan; }
+
+  // A secured schedule (BsnScheduleConfig::secured) verifies every slot
+  // frame with CCM* (ENC-MIC-32, key id mode 0: aKey, the network key)
+  // and the node's frame counter before the batch is accepted; aAes must
+  // outlive the coordinator. The nonce needs the node's extended address:
+  // SetStreamExtendedAddress after Admit (kNotFound: not admitted).
+  void EnableSecurity(crypto::AesEngine& aAes, const uint8_t aKey[crypto::kAesKeySize]);
+  [[nodiscard]] Error SetStreamExtendedAddress(ShortAddress aAddress, ExtendedAddress aExtended);
 
   // Forwarded by the radio's owner; true when aFrame was a data frame for
   // the schedule (consumed, even when dropped as a duplicate).
@@ -72,6 +85,10 @@ class BsnStreamCoordinator : public BeaconContent {
     bool pending = false;   // last frame had the frame pending bit
     bool dataSeen = false;  // its data slot was received this superframe
     uint8_t nextSequence = 0;
+    bool haveExtended = false;
+    bool counterSeen = false;  // lastCounter is valid
+    ExtendedAddress extended = 0;
+    uint32_t lastCounter = 0;  // highest frame counter accepted
   };
   struct Held {
     bool used = false;
@@ -83,6 +100,9 @@ class BsnStreamCoordinator : public BeaconContent {
   };
 
   void Accept(uint8_t aStream, uint8_t aSequence, ByteView aMsdu);
+  // Verifies and decrypts aFrame (parsed from aPsdu) for aStream; false:
+  // counted and to be dropped.
+  bool Unsecure(uint8_t aStream, MutableByteView aPsdu, Frame& aFrame);
   void DeliverHeld(uint8_t aStream);
   // Gives up on everything before aSequence (reports it lost) and delivers
   // what is held up to there.
@@ -95,6 +115,8 @@ class BsnStreamCoordinator : public BeaconContent {
   Scheduler& mScheduler;
   PanId mPanId;
   BsnStreamObserver& mObserver;
+  crypto::AesEngine* mAes = nullptr;
+  uint8_t mKey[crypto::kAesKeySize] = {};
   BsnSchedulePlan mPlan;
   BsnSchedule mCurrent;
   TimeUs mCurrentBeaconShr = kTimeNever;

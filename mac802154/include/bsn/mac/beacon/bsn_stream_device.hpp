@@ -13,10 +13,12 @@
 
 #include <cstdint>
 
+#include "bsn/crypto/aes_engine.hpp"
 #include "bsn/mac/beacon/beacon_tracker.hpp"
 #include "bsn/mac/beacon/bsn_admission.hpp"
 #include "bsn/mac/beacon/bsn_schedule_payload.hpp"
 #include "bsn/mac/mac_address.hpp"
+#include "bsn/mac/security/frame_counter.hpp"
 #include "bsn/phy/radio.hpp"
 #include "bsn/stack/bytes.hpp"
 #include "bsn/stack/scheduler.hpp"
@@ -43,14 +45,22 @@ struct BsnDeviceConfig {
   PanId panId = 0xffff;
   ShortAddress shortAddress = 0xffff;
   uint8_t stream = kBsnNoOwner;  // from the admission
-  // Pads every frame by kBsnSecurityOverhead octets when the schedule says
-  // frames are secured (the airtime of the auxiliary header and MIC; the
-  // CCM* transform itself belongs to the MAC security step).
-  bool padForSecurity = true;
   // As in the coordinator's BsnScheduleConfig: what the slot length holds
   // besides the frame (gives the batch's room in the slot).
   TimeUs guardUs = 32;
   bool standardIfs = false;
+};
+
+// What a node needs to secure its slot frames when the schedule says
+// frames are secured: CCM* at ENC-MIC-32, key id mode 0 (implicit: the
+// network key), the nonce from its extended address and a frame counter.
+// The counter must be the node's macFrameCounter that its MAC uses under
+// the same key: one counter per (key, source), or nonces repeat.
+struct BsnDeviceSecurity {
+  crypto::AesEngine* aes = nullptr;  // nullptr: no security material (a secured schedule's slots stay silent)
+  uint8_t key[crypto::kAesKeySize] = {};
+  ExtendedAddress extendedAddress = 0;
+  OutgoingFrameCounter* frameCounter = nullptr;
 };
 
 struct BsnDeviceCounters {
@@ -64,6 +74,7 @@ struct BsnDeviceCounters {
   uint32_t malformedSchedules = 0;
   uint32_t ifsSkipped = 0;     // retransmission slots left unused: the node's next slot follows closer than its IFS
   uint32_t spareBatches = 0;   // batches of overflow remainder closed in a retransmission slot
+  uint32_t securityErrors = 0; // slot frames not sent: secured schedule without keys, counter exhausted, CCM* failed
 };
 
 class BsnStreamDevice {
@@ -71,6 +82,8 @@ class BsnStreamDevice {
   BsnStreamDevice(Scheduler& aScheduler, phy::Radio& aRadio, BsnBatchSource& aSource);
 
   void Configure(const BsnDeviceConfig& aConfig);
+  // Keys for a secured schedule (copied; aes and frameCounter must outlive the device).
+  void SetSecurity(const BsnDeviceSecurity& aSecurity) { mSecurity = aSecurity; }
   // Forwarded from the tracker's HandleBeaconNotify.
   void HandleBeacon(const TrackedBeacon& aBeacon);
   // Forwarded by the radio's owner; true when it was this stream's frame.
@@ -113,6 +126,7 @@ class BsnStreamDevice {
   phy::Radio& mRadio;
   BsnBatchSource& mSource;
   BsnDeviceConfig mConfig;
+  BsnDeviceSecurity mSecurity;
   Timer mTimer;
   Planned mPlanned[kMaxPlanned] = {};
   uint8_t mPlannedCount = 0;
