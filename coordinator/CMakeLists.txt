@@ -6,6 +6,7 @@
 bsn_core_library(bsn_coordinator
   src/mac_nwk_adapter.cpp
   src/key_transport.cpp
+  src/key_rotation_frames.cpp
   src/coordinator_security.cpp
   src/joiner_security.cpp
   src/node_table.cpp

@@ -16,6 +16,7 @@ Coordinator::Coordinator(Scheduler& aScheduler, nwk::Nlme& aNlme, nwk::ApsDataSe
       mNwk(aNwk),
       mMac(aMac),
       mStatusTimer(aScheduler, &Timer::Member<Coordinator, &Coordinator::HandleStatusTimer>, this),
+      mRotationTimer(aScheduler, &Timer::Member<Coordinator, &Coordinator::HandleRotationTimer>, this),
       mOutput(aSink) {
   // Rejoin requests pass the allow-list first (the NLME registered itself).
   aNwk.SetCommandObserver(this);
@@ -183,6 +184,34 @@ void Coordinator::RemoveNode(uint64_t aIeee) {
   mConfig.allowListCount = static_cast<uint8_t>(kept);
   if (mSecurity != nullptr) mSecurity->Revoke(aIeee);
   if (NodeRecord* record = mNodes.FindByIeee(aIeee)) RemoveJoined(*record);
+  StartKeyRotation();
+}
+
+void Coordinator::StartKeyRotation() {
+  if (mSecurity == nullptr || !mFormed || mSecurity->BeginKeyRotation() != Error::kNone) return;
+  mRotationCursor = 0;
+  mRotationRound = 0;
+  mRotationTimer.StartIn(kKeyRotationSendInterval);
+}
+
+void Coordinator::HandleRotationTimer() {
+  if (mSecurity == nullptr || !mSecurity->IsRotating()) return;
+  const size_t rows = static_cast<size_t>(mNodes.end() - mNodes.begin());
+  while (mRotationCursor < rows) {
+    const NodeRecord& record = mNodes.begin()[mRotationCursor++];
+    // The removed node's row may linger until its leave is confirmed; it is
+    // no longer commissioned.
+    if (!record.inUse || record.ieeeAddress == 0 || !mSecurity->IsCommissioned(record.ieeeAddress)) continue;
+    IgnoreError(mSecurity->SendNextKey(record.ieeeAddress, record.shortAddress, mNwk));  // Counted there.
+    mRotationTimer.StartIn(kKeyRotationSendInterval);
+    return;
+  }
+  mRotationCursor = 0;
+  if (++mRotationRound < kKeyRotationRounds) {
+    mRotationTimer.StartIn(kKeyRotationSendInterval);
+    return;
+  }
+  IgnoreError(mSecurity->SwitchKey(mNwk));  // Counted there (keySwitches).
 }
 
 void Coordinator::RememberCapability(uint64_t aIeee, uint8_t aCapability) {

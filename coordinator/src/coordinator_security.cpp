@@ -3,6 +3,8 @@
 
 #include <cstring>
 
+#include "bsn/coordinator/key_rotation_frames.hpp"
+#include "bsn/crypto/constant_time.hpp"
 #include "bsn/mac/security/network_security.hpp"
 
 namespace bsn::coordinator {
@@ -119,7 +121,7 @@ void CoordinatorSecurity::ResendPendingKeys(nwk::NldeDataSink& aNwk) {
 void CoordinatorSecurity::SendKey(const LinkKeyUse& aUse, nwk::NldeDataSink& aNwk) {
   TransportKey key;
   std::memcpy(key.key, mNetworkKey, sizeof(key.key));
-  key.sequenceNumber = mac::kNetworkKeyIndex;
+  key.sequenceNumber = mKeySequence;
   key.destinationIeee = aUse.ieee;
   key.sourceIeee = mOwnIeee;
   uint8_t nsdu[kTransportKeyFrameLength] = {};
@@ -133,6 +135,75 @@ void CoordinatorSecurity::SendKey(const LinkKeyUse& aUse, nwk::NldeDataSink& aNw
     ++mCounters.keysSent;
   }
   std::memset(nsdu, 0, sizeof(nsdu));
+}
+
+uint32_t CoordinatorSecurity::NextApsFrameCounter() {
+  const uint32_t mac = mSecurity.FrameCounter().Value();
+  if (mApsFrameCounter < mac) mApsFrameCounter = mac;
+  return mApsFrameCounter++;
+}
+
+Error CoordinatorSecurity::BeginKeyRotation() {
+  if (mKeySource == nullptr || mOwnIeee == 0) return Error::kInvalidState;
+  // A draw equal to the current key (a broken generator) would not revoke anything.
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    mKeySource->GenerateNetworkKey(mNextKey);
+    if (!crypto::ConstantTimeEquals(mNextKey, mNetworkKey, sizeof(mNextKey))) break;
+  }
+  if (crypto::ConstantTimeEquals(mNextKey, mNetworkKey, sizeof(mNextKey))) return Error::kInvalidState;
+  mRotating = true;
+  ++mCounters.keyRotations;
+  return Error::kNone;
+}
+
+Error CoordinatorSecurity::SendNextKey(uint64_t aIeee, uint16_t aShortAddress, nwk::NldeDataSink& aNwk) {
+  if (!mRotating) return Error::kInvalidState;
+  const Commissioned* entry = FindCommissioned(aIeee);
+  if (entry == nullptr) {
+    ++mCounters.nextKeySendFailures;
+    return Error::kNotFound;
+  }
+  uint8_t transportKey[crypto::kAesKeySize] = {};
+  TransportKey key;
+  std::memcpy(key.key, mNextKey, sizeof(key.key));
+  key.sequenceNumber = static_cast<uint8_t>(mKeySequence + 1);
+  key.destinationIeee = aIeee;
+  key.sourceIeee = mOwnIeee;
+  uint8_t nsdu[kSecuredTransportKeyFrameLength] = {};
+  ByteWriter writer(nsdu, sizeof(nsdu));
+  Error error = DeriveKeyTransportKey(mAes, entry->linkKey, transportKey);
+  if (error == Error::kNone) {
+    error = WriteSecuredTransportKeyFrame(mAes, transportKey, key, mApsCounter++, NextApsFrameCounter(), writer);
+  }
+  crypto::SecureZero(key.key, sizeof(key.key));
+  crypto::SecureZero(transportKey, sizeof(transportKey));
+  // Radius 1: the coordinator's own children.
+  if (error == Error::kNone) error = aNwk.SendNwkData(aShortAddress, writer.Written(), 1);
+  if (error == Error::kNone) {
+    ++mCounters.nextKeysSent;
+  } else {
+    ++mCounters.nextKeySendFailures;
+  }
+  return error;
+}
+
+Error CoordinatorSecurity::SwitchKey(nwk::NldeDataSink& aNwk) {
+  if (!mRotating) return Error::kInvalidState;
+  const uint8_t next = static_cast<uint8_t>(mKeySequence + 1);
+  uint8_t nsdu[kSwitchKeyFrameLength] = {};
+  ByteWriter writer(nsdu, sizeof(nsdu));
+  BSN_RETURN_IF_ERROR(WriteSwitchKeyFrame(next, mApsCounter++, writer));
+  // The MAC secures the broadcast as it queues it: under the old key.
+  const Error sent = aNwk.SendNwkData(0xffff, writer.Written(), 1);
+  // Switched even if the broadcast was refused: the removed device's key
+  // must stop working now; a node that missed the switch rejoins.
+  BSN_RETURN_IF_ERROR(mac::InstallNetworkKey(mSecurity, mNextKey));
+  std::memcpy(mNetworkKey, mNextKey, sizeof(mNetworkKey));
+  crypto::SecureZero(mNextKey, sizeof(mNextKey));
+  mKeySequence = next;
+  mRotating = false;
+  ++mCounters.keySwitches;
+  return sent;
 }
 
 void CoordinatorSecurity::Revoke(uint64_t aIeee) {

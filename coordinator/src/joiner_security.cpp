@@ -3,6 +3,8 @@
 
 #include <cstring>
 
+#include "bsn/coordinator/key_rotation_frames.hpp"
+#include "bsn/crypto/constant_time.hpp"
 #include "bsn/mac/security/network_security.hpp"
 
 namespace bsn::coordinator {
@@ -11,6 +13,7 @@ Error JoinerSecurity::InitWithInstallCode(uint64_t aOwnIeee, ByteView aInstallCo
   uint8_t linkKey[crypto::kAesKeySize] = {};
   BSN_RETURN_IF_ERROR(DeriveLinkKey(mAes, aInstallCode, linkKey));
   mOwnIeee = aOwnIeee;
+  mHasKeyTransportKey = DeriveKeyTransportKey(mAes, linkKey, mKeyTransportKey) == Error::kNone;
   BSN_RETURN_IF_ERROR(mac::PrepareNetworkSecurity(mSecurity));
   const Error installed = mac::InstallLinkKey(mSecurity, aOwnIeee, linkKey);
   std::memset(linkKey, 0, sizeof(linkKey));
@@ -41,27 +44,81 @@ void JoinerSecurity::HandleJoined(const mac::Mac& aMac, uint16_t aParentShort) {
 void JoinerSecurity::HandleNwkData(uint16_t aSrc, uint16_t aDst, ByteView aNsdu, uint8_t aLqi) {
   TransportKey key;
   const Error parsed = ParseTransportKeyFrame(aNsdu, key);
-  if (parsed == Error::kNotFound) {
-    if (mAps != nullptr) mAps->HandleNwkData(aSrc, aDst, aNsdu, aLqi);
+  if (parsed != Error::kNotFound) {
+    HandleKeyTransport(aSrc, parsed, key);
     return;
   }
+  if (HandleRotationCommand(aSrc, aNsdu)) return;
+  if (mAps != nullptr) mAps->HandleNwkData(aSrc, aDst, aNsdu, aLqi);
+}
+
+void JoinerSecurity::HandleKeyTransport(uint16_t aSrc, Error aParsed, TransportKey& aKey) {
   // Only a key sent under our own link key (which only we and the
   // coordinator that holds our install code know), by the coordinator we
   // associated with, to us.
   const mac::AcceptedFrameSecurity& frame = mHook.LastAccepted();
-  const bool genuine = parsed == Error::kNone && frame.linkKey && frame.keySource == mOwnIeee &&
-                       aSrc == mParentShort && key.sourceIeee == mParentIeee && key.destinationIeee == mOwnIeee;
-  if (!genuine || mac::InstallNetworkKey(mSecurity, key.key) != Error::kNone ||
+  const bool genuine = aParsed == Error::kNone && frame.linkKey && frame.keySource == mOwnIeee &&
+                       aSrc == mParentShort && aKey.sourceIeee == mParentIeee && aKey.destinationIeee == mOwnIeee;
+  if (!genuine || mac::InstallNetworkKey(mSecurity, aKey.key) != Error::kNone ||
       mac::AddNetworkPeer(mSecurity, mParentIeee, mParentShort, mPanId) != Error::kNone) {
-    std::memset(key.key, 0, sizeof(key.key));
+    crypto::SecureZero(aKey.key, sizeof(aKey.key));
     ++mCounters.keysRefused;
     return;
   }
-  std::memset(key.key, 0, sizeof(key.key));
+  crypto::SecureZero(aKey.key, sizeof(aKey.key));
+  mKeySequence = aKey.sequenceNumber;
+  mHasNextKey = false;
   ++mCounters.keysInstalled;
   const bool first = mHook.IsJoining();
   mHook.SetJoining(false, mOwnIeee);
   if (first && mObserver != nullptr) mObserver->HandleNetworkKeyInstalled();
+}
+
+bool JoinerSecurity::HandleRotationCommand(uint16_t aSrc, ByteView aNsdu) {
+  // Both commands come from our parent under the network key at the MAC.
+  const mac::AcceptedFrameSecurity& frame = mHook.LastAccepted();
+  const bool fromParent = frame.secured && !frame.linkKey && aSrc == mParentShort;
+  uint8_t sequence = 0;
+  const Error switchParsed = ParseSwitchKeyFrame(aNsdu, sequence);
+  if (switchParsed != Error::kNotFound) {
+    if (switchParsed != Error::kNone || !fromParent || !mHasNextKey || sequence != mNextSequence ||
+        !SwitchToNextKey()) {
+      ++mCounters.switchesRefused;
+    }
+    return true;
+  }
+  TransportKey key;
+  uint32_t frameCounter = 0;
+  const Error parsed = mHasKeyTransportKey
+                           ? ParseSecuredTransportKeyFrame(mAes, mKeyTransportKey, aNsdu, key, frameCounter)
+                           : Error::kNotFound;
+  if (parsed == Error::kNotFound) return false;
+  const bool fresh = !mHaveParentApsFrameCounter || frameCounter > mParentApsFrameCounter;
+  if (parsed != Error::kNone || !fromParent || !fresh || key.sourceIeee != mParentIeee ||
+      key.destinationIeee != mOwnIeee || key.sequenceNumber == mKeySequence) {
+    crypto::SecureZero(key.key, sizeof(key.key));
+    ++mCounters.nextKeysRefused;
+    return true;
+  }
+  mParentApsFrameCounter = frameCounter;
+  mHaveParentApsFrameCounter = true;
+  std::memcpy(mNextKey, key.key, sizeof(mNextKey));
+  crypto::SecureZero(key.key, sizeof(key.key));
+  mNextSequence = key.sequenceNumber;
+  const bool first = !mHasNextKey;
+  mHasNextKey = true;
+  ++mCounters.nextKeysHeld;
+  if (first && mObserver != nullptr) mObserver->HandleNextKeyHeld();
+  return true;
+}
+
+bool JoinerSecurity::SwitchToNextKey() {
+  if (!mHasNextKey || mac::InstallNetworkKey(mSecurity, mNextKey) != Error::kNone) return false;
+  crypto::SecureZero(mNextKey, sizeof(mNextKey));
+  mHasNextKey = false;
+  mKeySequence = mNextSequence;
+  ++mCounters.keySwitches;
+  return true;
 }
 
 }  // namespace bsn::coordinator

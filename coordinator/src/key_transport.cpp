@@ -29,19 +29,37 @@ Error DeriveLinkKey(crypto::AesEngine& aAes, ByteView aInstallCode, uint8_t aLin
   return crypto::AesMmoHash(aAes, aInstallCode, aLinkKey);
 }
 
+Error WriteTransportKeyCommand(const TransportKey& aKey, ByteWriter& aWriter) {
+  BSN_RETURN_IF_ERROR(aWriter.WriteUint8(kApsCommandTransportKey));
+  BSN_RETURN_IF_ERROR(aWriter.WriteUint8(kKeyTypeStandardNetworkKey));
+  BSN_RETURN_IF_ERROR(aWriter.WriteBytes(aKey.key, sizeof(aKey.key)));
+  BSN_RETURN_IF_ERROR(aWriter.WriteUint8(aKey.sequenceNumber));
+  BSN_RETURN_IF_ERROR(aWriter.WriteUint64Le(aKey.destinationIeee));
+  return aWriter.WriteUint64Le(aKey.sourceIeee);
+}
+
+Error ParseTransportKeyCommand(ByteView aCommand, TransportKey& aKey) {
+  ByteReader reader(aCommand);
+  uint8_t id = 0;
+  uint8_t type = 0;
+  BSN_RETURN_IF_ERROR(reader.ReadUint8(id));
+  BSN_RETURN_IF_ERROR(reader.ReadUint8(type));
+  if (id != kApsCommandTransportKey || type != kKeyTypeStandardNetworkKey) return Error::kParse;
+  BSN_RETURN_IF_ERROR(reader.ReadBytes(aKey.key, sizeof(aKey.key)));
+  BSN_RETURN_IF_ERROR(reader.ReadUint8(aKey.sequenceNumber));
+  BSN_RETURN_IF_ERROR(reader.ReadUint64Le(aKey.destinationIeee));
+  BSN_RETURN_IF_ERROR(reader.ReadUint64Le(aKey.sourceIeee));
+  return reader.AtEnd() ? Error::kNone : Error::kParse;
+}
+
 Error WriteTransportKeyFrame(const TransportKey& aKey, uint8_t aApsCounter, ByteWriter& aWriter) {
   nwk::ApsHeader header;
   header.frameType = nwk::ApsFrameType::kCommand;
   header.counter = aApsCounter;
   uint8_t payload[kTransportKeyFrameLength] = {};
   ByteWriter command(payload, sizeof(payload));
-  BSN_RETURN_IF_ERROR(command.WriteUint8(kApsCommandTransportKey));
-  BSN_RETURN_IF_ERROR(command.WriteUint8(kKeyTypeStandardNetworkKey));
-  BSN_RETURN_IF_ERROR(command.WriteBytes(aKey.key, sizeof(aKey.key)));
-  BSN_RETURN_IF_ERROR(command.WriteUint8(aKey.sequenceNumber));
-  BSN_RETURN_IF_ERROR(command.WriteUint64Le(aKey.destinationIeee));
-  BSN_RETURN_IF_ERROR(command.WriteUint64Le(aKey.sourceIeee));
-  const Error error = nwk::WriteApsFrame(header, command.Written(), aWriter);
+  Error error = WriteTransportKeyCommand(aKey, command);
+  if (error == Error::kNone) error = nwk::WriteApsFrame(header, command.Written(), aWriter);
   // The plaintext key must not linger on the stack.
   std::memset(payload, 0, sizeof(payload));
   return error;
@@ -50,20 +68,10 @@ Error WriteTransportKeyFrame(const TransportKey& aKey, uint8_t aApsCounter, Byte
 Error ParseTransportKeyFrame(ByteView aNsdu, TransportKey& aKey) {
   nwk::ApsFrame frame;
   if (nwk::ParseApsFrame(aNsdu, frame) != Error::kNone || frame.header.frameType != nwk::ApsFrameType::kCommand ||
-      frame.payload.size == 0 || frame.payload.data[0] != kApsCommandTransportKey) {
+      frame.header.security || frame.payload.size == 0 || frame.payload.data[0] != kApsCommandTransportKey) {
     return Error::kNotFound;
   }
-  ByteReader reader(frame.payload);
-  uint8_t id = 0;
-  uint8_t type = 0;
-  BSN_RETURN_IF_ERROR(reader.ReadUint8(id));
-  BSN_RETURN_IF_ERROR(reader.ReadUint8(type));
-  if (type != kKeyTypeStandardNetworkKey || frame.header.security) return Error::kParse;
-  BSN_RETURN_IF_ERROR(reader.ReadBytes(aKey.key, sizeof(aKey.key)));
-  BSN_RETURN_IF_ERROR(reader.ReadUint8(aKey.sequenceNumber));
-  BSN_RETURN_IF_ERROR(reader.ReadUint64Le(aKey.destinationIeee));
-  BSN_RETURN_IF_ERROR(reader.ReadUint64Le(aKey.sourceIeee));
-  return reader.AtEnd() ? Error::kNone : Error::kParse;
+  return ParseTransportKeyCommand(frame.payload, aKey);
 }
 
 }  // namespace bsn::coordinator

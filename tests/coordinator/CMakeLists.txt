@@ -8,3 +8,9 @@ bsn_add_test(coordinator_test
 bsn_add_test(key_transport_test
   SOURCES key_transport_test.cpp
   LIBS bsn_coordinator)
+
+# Key rotation frames: key-transport key, APS-secured Transport-Key (values
+# from python3-cryptography), Switch-Key.
+bsn_add_test(key_rotation_frames_test
+  SOURCES key_rotation_frames_test.cpp
+  LIBS bsn_coordinator)

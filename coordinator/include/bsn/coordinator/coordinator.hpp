@@ -46,6 +46,14 @@ struct CoordinatorCounters {
 constexpr TimeUs kRejoinHintInterval = Milliseconds(100);
 constexpr size_t kRejoinHintSlots = 8;
 
+// Network-key rotation after a removal (CoordinatorSecurity step 5): the
+// next key goes to one remaining node every kKeyRotationSendInterval (the
+// MAC queue holds 8 frames), every node kKeyRotationRounds times (a lost
+// Transport-Key is sent again), then Switch-Key; a node that missed every
+// copy rejoins by its install code.
+constexpr TimeUs kKeyRotationSendInterval = Milliseconds(10);
+constexpr uint8_t kKeyRotationRounds = 2;
+
 class Coordinator final : public nwk::NlmeObserver,
                           public nwk::ApsObserver,
                           public nwk::NwkCommandObserver,
@@ -83,7 +91,8 @@ class Coordinator final : public nwk::NlmeObserver,
   // Removes a node for good: its install code is deleted, its frames are
   // refused from now on (network key blacklisted, link key deleted), it is
   // taken off the allow-list and, if joined, told to leave (node_left
-  // with reason REMOVED).
+  // with reason REMOVED); then the network key is rotated (it still knows
+  // the old one), if the security has a key source.
   void RemoveNode(uint64_t aIeee);
 
   // Host-link input: any bytes from the host (UART receive); every intact
@@ -148,6 +157,8 @@ class Coordinator final : public nwk::NlmeObserver,
   void SendEvent(bsn_CoordinatorEvent& aEvent);
   void SendStatus(bool aWithNodes);
   void HandleStatusTimer();
+  void StartKeyRotation();
+  void HandleRotationTimer();
 
   template <typename T>
   void SendRecord(const T& aRecord);
@@ -170,6 +181,9 @@ class Coordinator final : public nwk::NlmeObserver,
   bsn_LeaveReason mLeaveReason = bsn_LeaveReason_LEAVE_REASON_REQUESTED;  // For the next HandleChildLeft.
   CoordinatorCounters mCounters;
   Timer mStatusTimer;
+  Timer mRotationTimer;
+  size_t mRotationCursor = 0;  // Next node table row to send the next key to.
+  uint8_t mRotationRound = 0;
   struct RejoinHint {
     uint16_t address = 0xffff;
     TimeUs at = 0;

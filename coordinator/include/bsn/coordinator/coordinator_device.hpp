@@ -29,6 +29,31 @@ struct CoordinatorDeviceSecurity {
   bool hasNetworkKey = false;
   uint8_t networkKey[crypto::kAesKeySize] = {};
   mac::NonVolatileStore* frameCounterStore = nullptr;  // nullptr: in memory (simulation).
+  // Keys of the rotations after a removal (firmware: its true random
+  // generator); nullptr: the seeded stream the first key came from.
+  NetworkKeySource* keySource = nullptr;
+};
+
+// Network keys from copies of the device's two seeded streams mixed onto a
+// stream of its own: the MAC and NWK sequences are not advanced (runs stay
+// as they were) and the keys do not repeat values those streams produce.
+class SeededNetworkKeySource final : public NetworkKeySource {
+ public:
+  SeededNetworkKeySource(Rng aMacRng, Rng aNwkRng) : mRng(Seed(aMacRng, aNwkRng), kKeyStream) {}
+  void GenerateNetworkKey(uint8_t aKey[crypto::kAesKeySize]) override {
+    for (size_t i = 0; i < crypto::kAesKeySize; i += 4) {
+      const uint32_t word = mRng.NextUint32();
+      for (size_t j = 0; j < 4; ++j) aKey[i + j] = static_cast<uint8_t>(word >> (8 * j));
+    }
+  }
+
+ private:
+  static constexpr uint64_t kKeyStream = 0x6e65746b6579ULL;  // "netkey"
+  static uint64_t Seed(Rng aMacRng, Rng aNwkRng) {
+    const uint64_t seed = (static_cast<uint64_t>(aMacRng.NextUint32()) << 32) ^ aNwkRng.NextUint32();
+    return seed ^ 0x9e3779b97f4a7c15ULL;
+  }
+  Rng mRng;
 };
 
 class CoordinatorDevice {
@@ -38,7 +63,8 @@ class CoordinatorDevice {
   CoordinatorDevice(Scheduler& aScheduler, phy::Radio& aRadio, Rng aMacRng, Rng aNwkRng,
                     mac::ExtendedAddress aExtendedAddress, HostLinkSink& aSink,
                     const CoordinatorDeviceSecurity& aSecurity = CoordinatorDeviceSecurity{})
-      : mSecurity(mAes, aSecurity.frameCounterStore),
+      : mKeySource(aMacRng, aNwkRng),
+        mSecurity(mAes, aSecurity.frameCounterStore),
         mMac(aScheduler, aRadio, aMacRng, aExtendedAddress, mAdapter),
         mNwkRng(aNwkRng),
         mNwk(aScheduler, mAdapter, mNwkRng),
@@ -52,8 +78,9 @@ class CoordinatorDevice {
       if (aSecurity.hasNetworkKey) {
         for (size_t i = 0; i < sizeof(key); ++i) key[i] = aSecurity.networkKey[i];
       } else {
-        DrawNetworkKey(aMacRng, aNwkRng, key);
+        mKeySource.GenerateNetworkKey(key);
       }
+      mSecurity.SetKeySource(aSecurity.keySource != nullptr ? aSecurity.keySource : &mKeySource);
       mSecurityStatus = mSecurity.Init(key, aExtendedAddress);
       for (uint8_t& octet : key) octet = 0;
       mMac.SetFrameSecurity(&mSecurity.Hook());
@@ -77,24 +104,12 @@ class CoordinatorDevice {
   Error SecurityStatus() const { return mSecurityStatus; }
 
  private:
-  // A key from copies of the two seeded streams mixed onto a stream of its
-  // own: the MAC and NWK sequences are not advanced (runs stay as they
-  // were) and the key does not repeat a value those streams produce.
-  static void DrawNetworkKey(Rng aMacRng, Rng aNwkRng, uint8_t aKey[crypto::kAesKeySize]) {
-    constexpr uint64_t kKeyStream = 0x6e65746b6579ULL;  // "netkey"
-    const uint64_t seed = (static_cast<uint64_t>(aMacRng.NextUint32()) << 32) ^ aNwkRng.NextUint32();
-    Rng keyRng(seed ^ 0x9e3779b97f4a7c15ULL, kKeyStream);
-    for (size_t i = 0; i < crypto::kAesKeySize; i += 4) {
-      const uint32_t word = keyRng.NextUint32();
-      for (size_t j = 0; j < 4; ++j) aKey[i + j] = static_cast<uint8_t>(word >> (8 * j));
-    }
-  }
-
   // Declaration order is construction order: each layer is built after
   // what it calls (the APS and the NLME only store a reference to the
   // application; the adapter is bound to everything in the body; the MAC
   // is given the security hook after it is built).
   crypto::SoftwareAesEngine mAes;
+  SeededNetworkKeySource mKeySource;
   CoordinatorSecurity mSecurity;
   Error mSecurityStatus = Error::kNone;
   MacNwkAdapter mAdapter;

@@ -13,7 +13,13 @@
 //  3. the device's first network-key frame ends the link-key phase (the
 //     hook drops the peer; the link-key slot is retired on the next sweep);
 //  4. Revoke: the device is blacklisted for the network key and its link
-//     key and commissioning entry are deleted.
+//     key and commissioning entry are deleted;
+//  5. key rotation (after a removal, since the removed device still knows
+//     the network key): a new key (sequence number + 1) from the
+//     NetworkKeySource goes to every remaining device in a Transport-Key
+//     command APS-secured under that device's key-transport key
+//     (key_rotation_frames.hpp), then a Switch-Key broadcast, secured under
+//     the old key, makes it current at both ends.
 // Portable core: fixed tables, no heap.
 #pragma once
 
@@ -39,6 +45,21 @@ struct CoordinatorSecurityCounters {
   uint32_t keysSent = 0;              // Transport-Key commands handed to the NWK.
   uint32_t keySendFailures = 0;       // The NWK refused one (queue full), or a table was full.
   uint32_t revoked = 0;
+  uint32_t keyRotations = 0;          // Rotations begun (a new network key drawn).
+  uint32_t nextKeysSent = 0;          // APS-secured Transport-Key commands of a rotation handed to the NWK.
+  uint32_t nextKeySendFailures = 0;   // The NWK refused one, or the device has no link key here.
+  uint32_t keySwitches = 0;           // Switch-Key broadcasts (the new key current here).
+};
+
+// Where new network keys come from: firmware passes its true random
+// generator (the MC13224 has none: an entropy-seeded DRBG), a simulation a
+// seeded stream.
+class NetworkKeySource {
+ protected:
+  ~NetworkKeySource() = default;  // never deleted through the interface: no heap in the core
+
+ public:
+  virtual void GenerateNetworkKey(uint8_t aKey[crypto::kAesKeySize]) = 0;
 };
 
 class CoordinatorSecurity {
@@ -80,6 +101,23 @@ class CoordinatorSecurity {
   // phase (the first Transport-Key was lost); called periodically.
   void ResendPendingKeys(nwk::NldeDataSink& aNwk);
 
+  // Step 5. aSource null: removals revoke only (no rotation).
+  void SetKeySource(NetworkKeySource* aSource) { mKeySource = aSource; }
+  // Draws the next key (a rotation already under way starts again with a
+  // fresh one). kInvalidState: no key source or not initialised.
+  [[nodiscard]] Error BeginKeyRotation();
+  bool IsRotating() const { return mRotating; }
+  // The next key to aIeee (at aShortAddress), APS-secured under the
+  // key-transport key of its install code. kNotFound: not commissioned
+  // here (an allow-listed device has no link key: it cannot follow a
+  // rotation and must be re-admitted); kInvalidState: not rotating.
+  [[nodiscard]] Error SendNextKey(uint64_t aIeee, uint16_t aShortAddress, nwk::NldeDataSink& aNwk);
+  // Broadcasts Switch-Key (radius 1, under the current key), then makes
+  // the next key current here; key transports to joiners carry it from now.
+  [[nodiscard]] Error SwitchKey(nwk::NldeDataSink& aNwk);
+  // The current network key's sequence number (0 at formation).
+  uint8_t KeySequenceNumber() const { return mKeySequence; }
+
   mac::NetworkSecurityHook& Hook() { return mHook; }
   mac::MacSecurity& Security() { return mSecurity; }
   const mac::MacSecurity& Security() const { return mSecurity; }
@@ -99,6 +137,7 @@ class CoordinatorSecurity {
   };
   const Commissioned* FindCommissioned(uint64_t aIeee) const;
   void SendKey(const LinkKeyUse& aUse, nwk::NldeDataSink& aNwk);
+  uint32_t NextApsFrameCounter();
 
   crypto::AesEngine& mAes;
   mac::MacSecurity mSecurity;
@@ -109,6 +148,13 @@ class CoordinatorSecurity {
   uint64_t mOwnIeee = 0;
   uint8_t mApsCounter = 0;
   uint16_t mPanId = 0xffff;  // 0xffff: not formed yet.
+  NetworkKeySource* mKeySource = nullptr;
+  bool mRotating = false;
+  uint8_t mKeySequence = 0;
+  uint8_t mNextKey[crypto::kAesKeySize] = {};
+  // APS security frame counter (nonces under key-transport keys): never
+  // below the MAC's persisted counter, so it does not repeat after a reboot.
+  uint32_t mApsFrameCounter = 0;
   CoordinatorSecurityCounters mCounters;
 };
 

@@ -8,8 +8,12 @@
 //    key;
 //  * InitWithNetworkKey: the network key was commissioned into the node
 //    (coordinator allow-list admission).
-// It sits between the NWK and the APS (NldeObserver): Transport-Key
-// commands end here, everything else goes on to the APS.
+// It sits between the NWK and the APS (NldeObserver): Transport-Key and
+// Switch-Key commands end here, everything else goes on to the APS.
+// Key rotation (docs/security.md "Key rotation"): a Transport-Key of the
+// next key, APS-secured under the key-transport key of our install code,
+// from our parent, is held until the parent's Switch-Key of that sequence
+// number (MAC-secured under the current key) makes it current.
 #pragma once
 
 #include <cstdint>
@@ -30,11 +34,23 @@ class JoinerObserver {
  public:
   // The node holds the network key now: the application may send.
   virtual void HandleNetworkKeyInstalled() = 0;
+  // A rotation's next key is held (not current yet). A node that may miss
+  // the Switch-Key broadcast (rx off when idle) calls SwitchToNextKey
+  // after kNextKeySelfSwitchDelay.
+  virtual void HandleNextKeyHeld() {}
 };
+
+// Longer than a whole rotation at the coordinator (2 rounds of one
+// Transport-Key per 10 ms for at most 24 nodes, then the switch).
+constexpr uint32_t kNextKeySelfSwitchDelayUs = 1000000;
 
 struct JoinerCounters {
   uint32_t keysInstalled = 0;        // Transport-Key commands accepted.
   uint32_t keysRefused = 0;          // Transport-Key commands not under the link key, not for us, or malformed.
+  uint32_t nextKeysHeld = 0;         // APS-secured Transport-Keys of a next key accepted.
+  uint32_t nextKeysRefused = 0;      // APS-secured Transport-Keys that failed the MIC, were not from our parent, or stale.
+  uint32_t keySwitches = 0;          // Switch-Key commands that made the held key current.
+  uint32_t switchesRefused = 0;      // Switch-Key commands without a held key of that sequence, or not from our parent.
 };
 
 class JoinerSecurity final : public nwk::NldeObserver {
@@ -62,6 +78,12 @@ class JoinerSecurity final : public nwk::NldeObserver {
   void HandleJoined(const mac::Mac& aMac, uint16_t aParentShort);
 
   bool HasNetworkKey() { return mac::HasNetworkKey(mSecurity); }
+  // Makes the held next key current without a Switch-Key (see
+  // JoinerObserver::HandleNextKeyHeld). False: no key held.
+  bool SwitchToNextKey();
+  bool HasNextKey() const { return mHasNextKey; }
+  // The current network key's sequence number (from its Transport-Key).
+  uint8_t KeySequenceNumber() const { return mKeySequence; }
   mac::NetworkSecurityHook& Hook() { return mHook; }
   mac::MacSecurity& Security() { return mSecurity; }
   const JoinerCounters& Counters() const { return mCounters; }
@@ -70,6 +92,10 @@ class JoinerSecurity final : public nwk::NldeObserver {
   void HandleNwkData(uint16_t aSrc, uint16_t aDst, ByteView aNsdu, uint8_t aLqi) override;
 
  private:
+  void HandleKeyTransport(uint16_t aSrc, Error aParsed, TransportKey& aKey);
+  // True if the frame was a rotation command (consumed).
+  bool HandleRotationCommand(uint16_t aSrc, ByteView aNsdu);
+
   crypto::AesEngine& mAes;
   mac::MacSecurity mSecurity;
   mac::NetworkSecurityHook mHook;
@@ -79,6 +105,14 @@ class JoinerSecurity final : public nwk::NldeObserver {
   uint64_t mParentIeee = 0;
   uint16_t mParentShort = 0xffff;
   uint16_t mPanId = 0xffff;
+  uint8_t mKeySequence = 0;
+  bool mHasKeyTransportKey = false;  // Only an install-code node can follow a rotation.
+  uint8_t mKeyTransportKey[crypto::kAesKeySize] = {};
+  bool mHasNextKey = false;
+  uint8_t mNextSequence = 0;
+  uint8_t mNextKey[crypto::kAesKeySize] = {};
+  uint32_t mParentApsFrameCounter = 0;  // Highest APS frame counter accepted from the parent (replays).
+  bool mHaveParentApsFrameCounter = false;
   JoinerCounters mCounters;
 };
 

@@ -51,9 +51,15 @@ struct TransportKey {
   uint64_t sourceIeee = 0;
 };
 
+// The command alone (identifier onward, kTransportKeyFrameLength - 3
+// octets), and its parse (kParse: another command or key type).
+[[nodiscard]] Error WriteTransportKeyCommand(const TransportKey& aKey, ByteWriter& aWriter);
+[[nodiscard]] Error ParseTransportKeyCommand(ByteView aCommand, TransportKey& aKey);
+
 // The whole APS command frame (the NSDU handed to NLDE-DATA). All or nothing.
 [[nodiscard]] Error WriteTransportKeyFrame(const TransportKey& aKey, uint8_t aApsCounter, ByteWriter& aWriter);
-// kNotFound: an APS frame that is not a Transport-Key command (pass it on);
+// kNotFound: an APS frame that is not an unsecured Transport-Key command
+// (pass it on: an APS-secured one is key_rotation_frames.hpp's);
 // kParse / kTruncated: a Transport-Key command that is malformed or of
 // another key type.
 [[nodiscard]] Error ParseTransportKeyFrame(ByteView aNsdu, TransportKey& aKey);

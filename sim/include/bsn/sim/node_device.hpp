@@ -127,7 +127,8 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
         mLink(mMac.Counters()),
         mApp(aConfig.crystalPpm != 0.0 ? static_cast<Scheduler&>(mLocalClock) : aScheduler, mSensors, mUplink, mClock, mBoard, &mLink, &mPoll),
         mRetryRng(aScheduler.CreateRng(aConfig.streamId + 3)),
-        mRetryTimer(aScheduler, &Timer::Member<NodeDevice, &NodeDevice::HandleRetryTimer>, this) {
+        mRetryTimer(aScheduler, &Timer::Member<NodeDevice, &NodeDevice::HandleRetryTimer>, this),
+        mKeySwitchTimer(aScheduler, &Timer::Member<NodeDevice, &NodeDevice::HandleKeySwitchTimer>, this) {
     mNwk.SetDataObserver(&mAps);
     mAdapter.Bind(mMac, mNlme, mNwk, nullptr);
     mUplink.Attach(mAps);
@@ -208,6 +209,10 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
   void HandleNetworkKeyInstalled() override {
     if (mJoined) mApp.Start();
   }
+  // A sleepy node may miss the Switch-Key broadcast: it switches by itself.
+  void HandleNextKeyHeld() override {
+    if (!mConfig.rxOnWhenIdle) mKeySwitchTimer.StartIn(coordinator::kNextKeySelfSwitchDelayUs);
+  }
   void HandleLeft(bool aRejoin) override {
     mJoined = false;
     mApp.Stop();
@@ -226,6 +231,7 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
   void HandleRetryTimer() {
     if (!mJoined && mWantJoined && Join() != Error::kNone) mRetryTimer.StartIn(kRetryMinUs);
   }
+  void HandleKeySwitchTimer() { (void)mJoiner.SwitchToNextKey(); }
 
   // Declaration order is construction order (each layer after what it calls).
   NodeDeviceConfig mConfig;
@@ -249,6 +255,7 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
   node::NodeApp mApp;
   Rng mRetryRng;
   Timer mRetryTimer;
+  Timer mKeySwitchTimer;  // Sleepy node: the held next key becomes current (HandleNextKeyHeld).
   Error mSettingsStatus = Error::kNone;
   Error mSecurityStatus = Error::kNone;
   bool mWantJoined = false;
