@@ -26,6 +26,19 @@ std::vector<uint8_t> EncodeNodeCommand(const NodeCommand& aCommand, uint16_t aSe
     host.action.permit_join.duration_s = static_cast<uint8_t>(aCommand.value);
   } else if (aCommand.kind == Kind::kGetNodeTable) {
     host.which_action = bsn_HostCommand_get_node_table_tag;
+  } else if (aCommand.kind == Kind::kCommission) {
+    // The lengths app::ValidateHostCommand accepts (the CRC is the coordinator's to check).
+    const size_t length = aCommand.installCode.size();
+    Require(length == 8 || length == 10 || length == 14 || length == 18,
+            "install code must be 6, 8, 12 or 16 octets followed by their 2-octet CRC (8, 10, 14 or 18 octets), got " +
+                std::to_string(length));
+    host.which_action = bsn_HostCommand_commission_node_tag;
+    host.action.commission_node.ieee_address = aCommand.ieee;
+    host.action.commission_node.install_code.size = static_cast<pb_size_t>(length);
+    std::memcpy(host.action.commission_node.install_code.bytes, aCommand.installCode.data(), length);
+  } else if (aCommand.kind == Kind::kRemove) {
+    host.which_action = bsn_HostCommand_remove_node_tag;
+    host.action.remove_node.ieee_address = aCommand.ieee;
   } else {
     host.which_action = bsn_HostCommand_forward_command_tag;
     host.action.forward_command.short_address = aCommand.shortAddress;

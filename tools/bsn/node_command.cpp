@@ -1,5 +1,7 @@
 // bsn node start|stop|rate|mode|calibrate|identify|label --uri URI: sends a
-// HostCommand through the coordinator and waits for its CommandAck.
+// HostCommand through the coordinator and waits for its CommandAck;
+// bsn node commission IEEE CODE / remove IEEE --uri URI: the coordinator's
+// admission table (docs/security.md "Commissioning").
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -7,6 +9,8 @@
 #include <mutex>
 
 #include "bsn/commands.hpp"
+#include "bsn/coordinator/key_transport.hpp"
+#include "bsn/frame_json.hpp"
 #include "bsn/host/stream.hpp"
 
 namespace bsn::tools {
@@ -18,6 +22,8 @@ struct NodeArgs {
   double timeout = 2.0;
   unsigned value = 0;
   std::string text;
+  std::string ieee;
+  std::string installCode;
 };
 
 const char* AckStatusName(int aStatus) {
@@ -101,12 +107,44 @@ void Send(const NodeArgs& aArgs, host::NodeCommand aCommand) {
 }
 
 CLI::App* AddVerb(CLI::App* aParent, const std::string& aName, const std::string& aHelp,
-                  const std::shared_ptr<NodeArgs>& aArgs) {
+                  const std::shared_ptr<NodeArgs>& aArgs, bool aToNode = true) {
   CLI::App* verb = aParent->add_subcommand(aName, aHelp);
-  verb->add_option("--uri", aArgs->uri, "Stream URI of the coordinator (serial: or tcp:)")->required();
-  verb->add_option("--node", aArgs->node, "Destination short address (e.g. 0x0001) or 'all'");
+  verb->add_option("--uri", aArgs->uri, "Stream URI of the coordinator (serial:, tcp: or sim:)")->required();
+  if (aToNode) verb->add_option("--node", aArgs->node, "Destination short address (e.g. 0x0001) or 'all'");
   verb->add_option("--timeout", aArgs->timeout, "Seconds to wait for the CommandAck")->check(CLI::PositiveNumber);
   return verb;
+}
+
+uint64_t ParseIeee(const std::string& aText) {
+  try {
+    return ParseEui64(aText);
+  } catch (const std::invalid_argument& e) {
+    throw CommandError{2, "IEEE: expected an EUI-64 of 8 hex octets (e.g. 00:12:4b:00:00:00:10:01 or "
+                          "00124b0000001001), got '" + aText + "': " + e.what()};
+  }
+}
+
+// Length and CRC checked here too, so a typo is named before anything is sent.
+std::vector<uint8_t> ParseInstallCode(const std::string& aText) {
+  std::vector<uint8_t> code;
+  try {
+    code = ParseHex(aText);
+  } catch (const std::invalid_argument& e) {
+    throw CommandError{2, "CODE: expected the install code in hex, got '" + aText + "': " + e.what()};
+  }
+  if (!coordinator::IsInstallCodeLength(code.size())) {
+    throw CommandError{2, "CODE: expected 6, 8, 12 or 16 octets followed by their 2-octet CRC (8, 10, 14 or 18 "
+                          "octets), got " + std::to_string(code.size())};
+  }
+  const size_t keyLength = code.size() - 2;
+  const uint16_t crc = coordinator::CalculateInstallCodeCrc(ByteView(code.data(), keyLength));
+  if (code[keyLength] != static_cast<uint8_t>(crc) || code[keyLength + 1] != static_cast<uint8_t>(crc >> 8)) {
+    char expected[8];
+    std::snprintf(expected, sizeof(expected), "%02x%02x", crc & 0xff, crc >> 8);
+    throw CommandError{2, "CODE: the last 2 octets must be the CRC-16/X-25 of the code, least significant first (" +
+                              std::string(expected) + " for this code)"};
+  }
+  return code;
 }
 }  // namespace
 
@@ -140,6 +178,24 @@ void RegisterNodeCommand(CLI::App& aApp) {
   label->callback([args] {
     host::NodeCommand c{Kind::kLabel};
     c.label = args->text;
+    Send(*args, c);
+  });
+  CLI::App* commission = AddVerb(command, "commission", "Admit a node by its install code", args, false);
+  commission->add_option("ieee", args->ieee, "The node's EUI-64, e.g. 00:12:4b:00:00:00:10:01")->required();
+  commission->add_option("code", args->installCode, "Its install code in hex, CRC-16 included (8, 10, 14 or 18 octets)")
+      ->required();
+  commission->callback([args] {
+    host::NodeCommand c{Kind::kCommission};
+    c.ieee = ParseIeee(args->ieee);
+    c.installCode = ParseInstallCode(args->installCode);
+    Send(*args, c);
+  });
+  CLI::App* remove =
+      AddVerb(command, "remove", "Remove a node for good (its keys revoked, the network key rotated)", args, false);
+  remove->add_option("ieee", args->ieee, "The node's EUI-64, e.g. 00:12:4b:00:00:00:10:01")->required();
+  remove->callback([args] {
+    host::NodeCommand c{Kind::kRemove};
+    c.ieee = ParseIeee(args->ieee);
     Send(*args, c);
   });
 }

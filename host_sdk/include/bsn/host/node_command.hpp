@@ -22,6 +22,8 @@ struct NodeCommand {
     kReboot,            // Reboot
     kPermitJoin,        // to the coordinator: value = seconds (0 closes, 255 until closed)
     kGetNodeTable,      // to the coordinator
+    kCommission,        // to the coordinator: admit ieee by its installCode (docs/security.md "Commissioning")
+    kRemove,            // to the coordinator: remove ieee for good (revoked, told to leave, network key rotated)
   };
 
   static constexpr uint16_t kAllNodes = 0xFFFF;
@@ -30,6 +32,8 @@ struct NodeCommand {
   uint16_t shortAddress = kAllNodes;
   uint32_t value = 0;
   std::string label;
+  uint64_t ieee = 0;                 // kCommission, kRemove: the node's EUI-64.
+  std::vector<uint8_t> installCode;  // kCommission: 6, 8, 12 or 16 octets followed by their CRC-16.
 };
 
 // The framed HostCommand bytes for aCommand with aSequence (echoed by the
