@@ -2,10 +2,23 @@
 # bsn_add_test(NAME SOURCES... LIBS ...).
 include(GoogleTest)
 
+# One precompiled gtest.h for every test executable. REUSE_FROM needs the
+# same compiler flags, which every test has (the project's, bsn_warnings,
+# and -fPIE: so the anchor is an executable too, not a -fPIC library).
+option(BSN_TEST_PCH "Precompile GoogleTest's header once for all tests" ON)
+if(BSN_TEST_PCH)
+  add_executable(bsn_test_pch test_pch_anchor.cpp)
+  target_link_libraries(bsn_test_pch PRIVATE GTest::gtest GTest::gtest_main bsn_warnings)
+  target_precompile_headers(bsn_test_pch PRIVATE <gtest/gtest.h>)
+endif()
+
 function(bsn_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main bsn_warnings)
+  if(BSN_TEST_PCH)
+    target_precompile_headers(${name} REUSE_FROM bsn_test_pch)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 

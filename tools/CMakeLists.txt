@@ -48,3 +48,9 @@ target_link_libraries(bsn PRIVATE bsn_sim_body)  # sim lower-body-7
 target_link_libraries(bsn PRIVATE bsn_sim_serve)  # sim --realtime --serve/--pty, sim: URIs
 target_link_libraries(bsn PRIVATE bsn_view)  # view (host_sdk/view/)
 target_link_libraries(bsn PRIVATE bsn_view_bench)  # bench view-server, view-page (bench/view/)
+
+# Every subcommand includes CLI11, a header-only library whose inline code
+# is compiled again in each file (about 10 s a file): building the files in
+# batches of 8 (a unity build) compiles it a few times instead of once per
+# file. A name at file scope must therefore be unique across tools/bsn/.
+set_target_properties(bsn PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
