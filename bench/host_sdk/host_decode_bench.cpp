@@ -3,14 +3,20 @@
 // per OrientationBatch, 2 % frame loss), decoded on one core from memory and
 // from a .bsnrec file; memory per node stream; tshark reading the same
 // records as a pcap, as a time ratio. Prints tables.
-//   bench/host_sdk/bsn_host_decode_bench [--records N] [--no-tshark]
+//   bench/host_sdk/bsn_host_decode_bench [--records N] [--repeat N] [--no-tshark] [--decode-only]
+// In-memory rows are the best of --repeat runs (default 5).
+// --decode-only runs just the from-memory decode, for
+//   valgrind --tool=callgrind --toggle-collect='bsn::host::HostLinkDecoder::Feed*'
+// (instructions per record = the collected total / records).
 #include <malloc.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <ctime>
@@ -74,18 +80,32 @@ double ParseOnlyCpuSeconds(const SyntheticStream& aStream, uint64_t& aSamples) {
 }
 
 size_t HeapInUse() { return mallinfo2().uordblks; }
+
+// User + system CPU of waited-for children (tshark).
+double ChildrenCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_CHILDREN, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
   uint64_t wantRecords = 1000000;
   bool tshark = true;
+  bool decodeOnly = false;
+  int repeats = 5;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--records") == 0 && i + 1 < argc) {
       wantRecords = std::strtoull(argv[++i], nullptr, 10);
     } else if (std::strcmp(argv[i], "--no-tshark") == 0) {
       tshark = false;
+    } else if (std::strcmp(argv[i], "--repeat") == 0 && i + 1 < argc) {
+      repeats = std::max(1, std::atoi(argv[++i]));
+    } else if (std::strcmp(argv[i], "--decode-only") == 0) {
+      decodeOnly = true;
     } else {
-      std::fprintf(stderr, "usage: %s [--records N] [--no-tshark]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--records N] [--repeat N] [--no-tshark] [--decode-only]\n", argv[0]);
       return 2;
     }
   }
@@ -103,22 +123,49 @@ int main(int argc, char** argv) {
   const SyntheticStream stream = GenerateSyntheticStream(settings);
   const double generateSeconds = Seconds(start);
 
-  // 1. From memory: the decoder alone, one record per Feed as it arrived.
+  // 1. From memory: the decoder alone, one record per Feed as it arrived,
+  // into a sink that reads every sample (as a consumer would). Best of
+  // --repeat runs: the machine is shared, and the fastest run is the one
+  // least disturbed by other processes.
   uint64_t events = 0;
-  start = std::chrono::steady_clock::now();
-  const double cpuStart = ThreadCpuSeconds();
-  {
-    HostLinkDecoder decoder([&](const Event&) { ++events; });
-    for (const auto& chunk : stream.chunks) {
-      decoder.Feed(chunk.hostTimeUs, bsn::ByteView(chunk.bytes.data(), chunk.bytes.size()));
+  double checksum = 0.0;
+  double memoryCpuSeconds = 1e300;
+  double memorySeconds = 0.0;
+  for (int run = 0; run < (decodeOnly ? 1 : repeats); ++run) {
+    events = 0;
+    start = std::chrono::steady_clock::now();
+    const double cpuStart = ThreadCpuSeconds();
+    {
+      HostLinkDecoder decoder([&](const Event& aEvent) {
+        ++events;
+        const auto* sample = std::get_if<OrientationSample>(&aEvent);
+        if (sample != nullptr && (sample->header.flags & kSampleLost) == 0) {
+          checksum += sample->quaternion.w;
+        }
+      });
+      for (const auto& chunk : stream.chunks) {
+        decoder.Feed(chunk.hostTimeUs, bsn::ByteView(chunk.bytes.data(), chunk.bytes.size()));
+      }
+    }
+    const double cpu = ThreadCpuSeconds() - cpuStart;
+    if (cpu < memoryCpuSeconds) {
+      memoryCpuSeconds = cpu;
+      memorySeconds = Seconds(start);
     }
   }
-  const double memoryCpuSeconds = ThreadCpuSeconds() - cpuStart;
-  const double memorySeconds = Seconds(start);
-  uint64_t deframed = 0;
-  uint64_t parsedSamples = 0;
-  const double deframeCpu = DeframeOnlyCpuSeconds(stream, deframed);
-  const double parseCpu = ParseOnlyCpuSeconds(stream, parsedSamples);
+  if (decodeOnly) {
+    std::printf("decoded %llu records into %llu events in %.3f cpu s\n", static_cast<unsigned long long>(stream.records),
+                static_cast<unsigned long long>(events), memoryCpuSeconds);
+    return 0;
+  }
+  double deframeCpu = 1e300;
+  double parseCpu = 1e300;
+  for (int run = 0; run < repeats; ++run) {
+    uint64_t deframed = 0;
+    uint64_t parsedSamples = 0;
+    deframeCpu = std::min(deframeCpu, DeframeOnlyCpuSeconds(stream, deframed));
+    parseCpu = std::min(parseCpu, ParseOnlyCpuSeconds(stream, parsedSamples));
+  }
 
   // 2. From a .bsnrec file through ReplayRecording (read + CRC + decode).
   const std::string dir = "/tmp/bsn_host_bench_" + std::to_string(::getpid());
@@ -156,8 +203,12 @@ int main(int argc, char** argv) {
   row("deframer + nanopb NodeFrame/Batch", parseCpu, 0.0);
   row("HostLinkDecoder from memory (full)", memoryCpuSeconds, memorySeconds);
   row("ReplayRecording (.bsnrec, full)", replayCpuSeconds, replay.wallSeconds);
-  std::printf("\ntarget: >= 2000000 records/s on one core (full decoder) -> %s\n\n",
-              static_cast<double>(stream.records) / memoryCpuSeconds >= 2e6 ? "met" : "NOT met");
+  std::printf("\nA record is one host-link frame (COBS + CRC-32; here a NodeFrame with an OrientationBatch of 5\n"
+              "quaternion samples, or a NodeStatus); a sample is one decoded orientation sample or lost slot.\n");
+  std::printf("Full decoder CPU time = %.2f x the deframer alone (machine-independent ratio).\n",
+              memoryCpuSeconds / deframeCpu);
+  std::printf("target: >= 2000000 records/s on one core (full decoder, best of %d) -> %s  (checksum %.1f)\n\n",
+              repeats, static_cast<double>(stream.records) / memoryCpuSeconds >= 2e6 ? "met" : "NOT met", checksum);
   std::printf("| memory                         | bytes    |\n");
   std::printf("|--------------------------------|----------|\n");
   std::printf("| decoder, no node yet           | %8zu |\n", empty - before);
@@ -167,8 +218,10 @@ int main(int argc, char** argv) {
     const std::string pcap = dir + ".pcap";
     ExportPcap(recording, pcap);
     start = std::chrono::steady_clock::now();
+    const double childCpuBefore = ChildrenCpuSeconds();
     const int rc = std::system(("tshark -r " + pcap + " -T fields -e frame.len > /dev/null 2>&1").c_str());
     const double tsharkSeconds = Seconds(start);
+    const double tsharkCpu = ChildrenCpuSeconds() - childCpuBefore;
     if (rc == 0) {
       std::printf("\n| reader                              | seconds | ratio to ReplayRecording |\n");
       std::printf("|-------------------------------------|---------|--------------------------|\n");
@@ -176,6 +229,8 @@ int main(int argc, char** argv) {
       // tshark's time is wall time of a child process, so compare wall to wall.
       std::printf("| tshark -r (frame.len only, pcap)    | %7.3f | %24.1f |\n", tsharkSeconds,
                   tsharkSeconds / replay.wallSeconds);
+      std::printf("\nCPU: tshark %.3f s, ReplayRecording %.3f s -> tshark takes %.1f x the CPU of the full decode\n",
+                  tsharkCpu, replayCpuSeconds, tsharkCpu / replayCpuSeconds);
     } else {
       std::printf("\ntshark not available (exit %d)\n", rc);
     }

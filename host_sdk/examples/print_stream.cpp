@@ -38,10 +38,11 @@ int main(int argc, char** argv) {
       last = sample->header.hostTimeUs;
       for (const auto& node : stream->Nodes()) {
         if (node.shortAddress == sample->header.shortAddress) {
+          const bsn::host::EulerAngles euler = sample->ToEuler();  // computed on request from the quaternion
           std::printf("%-10s #%-8llu roll %7.2f pitch %7.2f yaw %7.2f deg   loss %.2f %%\n", node.label.c_str(),
                       static_cast<unsigned long long>(sample->header.sampleIndex),
-                      sample->euler.roll * bsn::host::kRadToDeg, sample->euler.pitch * bsn::host::kRadToDeg,
-                      sample->euler.yaw * bsn::host::kRadToDeg, node.Primary().loss.LossPercent());
+                      euler.roll * bsn::host::kRadToDeg, euler.pitch * bsn::host::kRadToDeg,
+                      euler.yaw * bsn::host::kRadToDeg, node.Primary().loss.LossPercent());
         }
       }
     }

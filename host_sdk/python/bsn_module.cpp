@@ -73,8 +73,12 @@ py::dict Load(const std::string& aPath, size_t aReferenceSamples) {
             c.networkTimeUs.push_back(o->header.networkTimeUs);
             c.sampleIndex.push_back(o->header.sampleIndex);
             c.quaternion.insert(c.quaternion.end(), {o->quaternion.w, o->quaternion.x, o->quaternion.y, o->quaternion.z});
-            c.euler.insert(c.euler.end(), {o->euler.roll * kRadToDeg, o->euler.pitch * kRadToDeg, o->euler.yaw * kRadToDeg});
-            c.dcm.insert(c.dcm.end(), o->dcm.begin(), o->dcm.end());
+            // The decoder delivers the quaternion; the array columns of the
+            // angles and the matrix are derived from it here.
+            const EulerAngles e = o->ToEuler();
+            const Dcm dcm = o->ToDcm();
+            c.euler.insert(c.euler.end(), {e.roll * kRadToDeg, e.pitch * kRadToDeg, e.yaw * kRadToDeg});
+            c.dcm.insert(c.dcm.end(), dcm.begin(), dcm.end());
             c.flags.push_back(o->header.flags);
           } else if (const auto* r = std::get_if<RawSample>(&aEvent)) {
             RawColumns& c = raw[r->header.shortAddress];
@@ -141,7 +145,8 @@ py::dict EventToDict(const Event& aEvent) {
   if (const auto* o = std::get_if<OrientationSample>(&aEvent)) {
     header(o->header);
     d["quaternion"] = py::make_tuple(o->quaternion.w, o->quaternion.x, o->quaternion.y, o->quaternion.z);
-    d["euler_deg"] = py::make_tuple(o->euler.roll * kRadToDeg, o->euler.pitch * kRadToDeg, o->euler.yaw * kRadToDeg);
+    const EulerAngles e = o->ToEuler();
+    d["euler_deg"] = py::make_tuple(e.roll * kRadToDeg, e.pitch * kRadToDeg, e.yaw * kRadToDeg);
   } else if (const auto* r = std::get_if<RawSample>(&aEvent)) {
     header(r->header);
     d["accel_mps2"] = r->accelMps2;

@@ -93,10 +93,11 @@ ExportSummary ExportCsv(const std::string& aRecording, const std::string& aOut, 
           if (lost) {
             std::fputs(",,,,,,,,,,,,,,,,", out);
           } else {
+            const EulerAngles euler = o->ToEuler();
             std::fprintf(out, ",%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f", o->quaternion.w, o->quaternion.x,
-                         o->quaternion.y, o->quaternion.z, o->euler.roll * kRadToDeg, o->euler.pitch * kRadToDeg,
-                         o->euler.yaw * kRadToDeg);
-            for (double v : o->dcm) {
+                         o->quaternion.y, o->quaternion.z, euler.roll * kRadToDeg, euler.pitch * kRadToDeg,
+                         euler.yaw * kRadToDeg);
+            for (double v : o->ToDcm()) {
               std::fprintf(out, ",%.6f", v);
             }
           }

@@ -183,6 +183,38 @@ bool FastNodeFrame(ByteView aBytes, bsn_NodeFrame& aFrame) {
   });
 }
 
+// The packed sint32 samples, each within int16 and so at most three octets
+// (zigzag of +/-8191, the scale the nodes use, takes two). Longer varints go
+// to nanopb; a full array is refused, never written past its end.
+bool ReadPackedInt16(ByteView aPacked, bsn_OrientationBatch& aBatch) {
+  constexpr size_t kCapacity = sizeof(aBatch.samples) / sizeof(aBatch.samples[0]);
+  const uint8_t* pos = aPacked.data;
+  const uint8_t* const end = aPacked.data + aPacked.size;
+  size_t count = aBatch.samples_count;
+  while (pos < end) {
+    uint32_t zigzag = 0;
+    if (pos[0] < 0x80) {
+      zigzag = pos[0];
+      pos += 1;
+    } else if (end - pos >= 2 && pos[1] < 0x80) {
+      zigzag = (pos[0] & 0x7Fu) | (static_cast<uint32_t>(pos[1]) << 7);
+      pos += 2;
+    } else if (end - pos >= 3 && pos[2] < 0x80) {
+      zigzag = (pos[0] & 0x7Fu) | ((pos[1] & 0x7Fu) << 7) | (static_cast<uint32_t>(pos[2]) << 14);
+      pos += 3;
+    } else {
+      return false;
+    }
+    const int32_t value = static_cast<int32_t>(zigzag >> 1) ^ -static_cast<int32_t>(zigzag & 1);
+    if (count == kCapacity || value > INT16_MAX || value < INT16_MIN) {
+      return false;
+    }
+    aBatch.samples[count++] = static_cast<int16_t>(value);
+  }
+  aBatch.samples_count = static_cast<pb_size_t>(count);
+  return true;
+}
+
 bool FastOrientationBatch(ByteView aBytes, bsn_OrientationBatch& aBatch) {
   return ForEachField(aBytes, [&aBatch](uint32_t aField, uint32_t aType, WireReader& aReader) {
     bool ok = false;
@@ -206,15 +238,7 @@ bool FastOrientationBatch(ByteView aBytes, bsn_OrientationBatch& aBatch) {
       }
       case bsn_OrientationBatch_samples_tag: {
         ByteView packed;
-        ok = aType == kDelimited && aReader.Delimited(packed);
-        WireReader values(packed);
-        while (ok && !values.AtEnd()) {
-          int32_t value = 0;
-          ok = aBatch.samples_count < sizeof(aBatch.samples) / sizeof(aBatch.samples[0]) &&
-               values.Sint(value, INT16_MAX);
-          if (!ok) break;  // a full array: refused, never written past its end
-          aBatch.samples[aBatch.samples_count++] = static_cast<int16_t>(value);
-        }
+        ok = aType == kDelimited && aReader.Delimited(packed) && ReadPackedInt16(packed, aBatch);
         break;
       }
       case bsn_OrientationBatch_flags_tag: {

@@ -86,6 +86,16 @@ LossTracker::Outcome LossTracker::Add(uint32_t aCounter) {
     outcome.index = mFirst;
     return outcome;
   }
+  // Nearly every sample is the next index: decided without the unwrap
+  // (the same verdict as the general path below, which it would take).
+  const uint64_t next = mHighest + 1;
+  if (((aCounter ^ static_cast<uint32_t>(next)) & mCounterMask) == 0) {
+    outcome.verdict = Verdict::kInOrder;
+    outcome.index = next;
+    ++mCounts.samplesReceived;
+    AdvanceTo(next);
+    return outcome;
+  }
   const uint64_t index = Unwrap(aCounter);
   outcome.index = index;
   if (index != UINT64_MAX && index > mHighest) {
@@ -128,6 +138,34 @@ LossTracker::Outcome LossTracker::Add(uint32_t aCounter) {
   ++mCounts.samplesReceived;
   ++mCounts.outOfOrder;
   return outcome;
+}
+
+bool LossTracker::AddInOrderRun(uint32_t aCounter, size_t aCount, uint64_t& aFirstIndex) {
+  if (!mStarted || aCount == 0 || ((aCounter ^ static_cast<uint32_t>(mHighest + 1)) & mCounterMask) != 0) {
+    return false;
+  }
+  aFirstIndex = mHighest + 1;
+  for (size_t k = 0; k < aCount; ++k) {
+    const uint64_t index = mHighest + 1;
+    const uint64_t newTail = std::max<uint64_t>(mFirst, index + 1 > mWindow ? index + 1 - mWindow : 0);
+    if (mFinalizedUpTo + 1 < newTail || mFinalizedUpTo > mHighest) {
+      AdvanceTo(index);  // more than one slot leaves the window: the general step
+      continue;
+    }
+    if (mFinalizedUpTo < newTail) {  // the one slot at the tail leaves the window
+      if (!Bit(mFinalizedUpTo)) {
+        ++mOpenRun;
+      } else if (mOpenRun > 0) {
+        ++mFinalBursts[mOpenRun];
+        mOpenRun = 0;
+      }
+      ++mFinalizedUpTo;
+    }
+    mBits[(index & mWindowMask) >> 6] |= uint64_t{1} << (index & 63);
+    mHighest = index;
+  }
+  mCounts.samplesReceived += aCount;
+  return true;
 }
 
 bool LossTracker::WasReceived(uint64_t aIndex) const {

@@ -79,6 +79,32 @@ LossTracker::Outcome NodeStatsCollector::OnSample(uint32_t aCounter, int64_t aSa
   return outcome;
 }
 
+bool NodeStatsCollector::OnInOrderRun(uint32_t aCounter, size_t aCount, int64_t aFirstSampleTimeUs, uint32_t aPeriodUs,
+                                      int64_t aRxTimeUs, uint64_t& aFirstIndex) {
+  // The next counter is never a restart (IsRestart: its distance from the
+  // last index is 1), nor a new period base (that needs kFirst or an index
+  // below the base).
+  if (!mTracker.AddInOrderRun(aCounter, aCount, aFirstIndex)) {
+    return false;
+  }
+  // Latencies fall by one period per sample: the first is the largest, the
+  // last the smallest. Whole microseconds, so the sum is exact in one add as
+  // it is in aCount adds (below 2^53).
+  const int64_t lastTime = aFirstSampleTimeUs + static_cast<int64_t>(aCount - 1) * aPeriodUs;
+  const auto first = static_cast<double>(aRxTimeUs - aFirstSampleTimeUs);
+  const auto last = static_cast<double>(aRxTimeUs - lastTime);
+  RunningStat& latency = mStats.latencyUs;
+  if (latency.count == 0 || last < latency.min) latency.min = last;
+  if (latency.count == 0 || first > latency.max) latency.max = first;
+  latency.count += aCount;
+  const int64_t sum = static_cast<int64_t>(aCount) * (aRxTimeUs - aFirstSampleTimeUs) -
+                      static_cast<int64_t>(aCount * (aCount - 1) / 2) * aPeriodUs;
+  latency.sum += static_cast<double>(sum);
+  mLastIndex = aFirstIndex + aCount - 1;
+  mLastTimeUs = lastTime;
+  return true;
+}
+
 void NodeStatsCollector::OnNodeStatus(uint32_t aMacRetries, uint32_t aMacTxFailures) {
   mStats.haveNodeStatus = true;
   mStats.macRetries = aMacRetries;

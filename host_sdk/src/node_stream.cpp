@@ -23,8 +23,6 @@ uint32_t FlagsOf(uint32_t aBatchFlags) {
 
 void MakeLost(OrientationSample& aSample) {
   aSample.quaternion = Quaternion{kNaN, kNaN, kNaN, kNaN};
-  aSample.dcm.fill(kNaN);
-  aSample.euler = EulerAngles{kNaN, kNaN, kNaN};
 }
 
 void MakeLost(RawSample& aSample) {
@@ -33,29 +31,53 @@ void MakeLost(RawSample& aSample) {
   aSample.magUt.fill(kNaN);
 }
 
-// The batch's sample aIndex as a DCM, whatever the representation.
-bool ReadDcm(const bsn_OrientationBatch& aBatch, size_t aIndex, Dcm& aDcm, Quaternion& aQuaternion, bool& aHaveQ) {
-  aHaveQ = false;
-  switch (aBatch.representation) {
-    case bsn_Representation_REPRESENTATION_QUATERNION: {
-      app::Quaternion q;
-      if (app::GetQuaternion(aBatch, aIndex, q) != Error::kNone) return false;
-      aQuaternion = NormaliseQuaternion(Quaternion{q.w, q.x, q.y, q.z});
-      aHaveQ = true;
-      aDcm = UnitQuaternionToDcm(aQuaternion);
-      return true;
+// Smallest-three form (bsn_profile.proto; app::GetQuaternion reads it in
+// float for the ARM side): three components scaled by kQuaternionScale, the
+// left-out one (the largest, sent positive) restored as sqrt(1 - the sum of
+// the squares of the others). Restored in double the result is already unit
+// to rounding, so only a sum pushed past 1 by rounding needs normalising.
+Quaternion ReadSmallestThree(const bsn_OrientationBatch& aBatch, size_t aIndex) {
+  constexpr double kInverseScale = 1.0 / app::kQuaternionScale;
+  constexpr size_t kSent = 3;  // components per sample
+  const int16_t* in = &aBatch.samples[aIndex * kSent];
+  const uint32_t dropped = (aBatch.dropped_components >> (aIndex * app::kDroppedComponentBits)) & 3u;
+  double q[4];
+  double sumOfSquares = 0.0;
+  size_t next = 0;
+  for (uint32_t i = 0; i < 4; ++i) {
+    if (i != dropped) {
+      q[i] = in[next++] * kInverseScale;
+      sumOfSquares += q[i] * q[i];
     }
+  }
+  if (sumOfSquares >= 1.0) {
+    q[dropped] = 0.0;
+    return NormaliseQuaternion(Quaternion{q[0], q[1], q[2], q[3]});
+  }
+  q[dropped] = std::sqrt(1.0 - sumOfSquares);
+  return Quaternion{q[0], q[1], q[2], q[3]};
+}
+
+// The batch's sample aIndex as a unit quaternion, whatever the
+// representation. A DCM or Euler sample goes through its rotation matrix;
+// DcmToQuaternion projects the rounded elements onto a rotation first.
+bool ReadQuaternion(const bsn_OrientationBatch& aBatch, size_t aIndex, Quaternion& aQuaternion) {
+  switch (aBatch.representation) {
+    case bsn_Representation_REPRESENTATION_QUATERNION:
+      aQuaternion = ReadSmallestThree(aBatch, aIndex);  // aIndex < GetSampleCount(aBatch): the caller's loop
+      return true;
     case bsn_Representation_REPRESENTATION_DCM: {
       app::Dcm d;
       if (app::GetDcm(aBatch, aIndex, d) != Error::kNone) return false;
-      for (size_t i = 0; i < 9; ++i) aDcm[i] = d.m[i / 3][i % 3];
-      aDcm = Orthonormalise(aDcm);  // the scaled elements are rounded
+      Dcm dcm{};
+      for (size_t i = 0; i < 9; ++i) dcm[i] = d.m[i / 3][i % 3];
+      aQuaternion = DcmToQuaternion(dcm);
       return true;
     }
     case bsn_Representation_REPRESENTATION_EULER: {
       app::EulerAngles e;
       if (app::GetEuler(aBatch, aIndex, e) != Error::kNone) return false;
-      aDcm = EulerToDcm(EulerAngles{e.roll, e.pitch, e.yaw});
+      aQuaternion = DcmToQuaternion(EulerToDcm(EulerAngles{e.roll, e.pitch, e.yaw}));
       return true;
     }
     default:
@@ -88,7 +110,7 @@ void NodeStream::OnFrame(const bsn_NodeFrame& aFrame) {
   }
 }
 
-SampleHeader NodeStream::MakeHeader(uint64_t aIndex, int64_t aNetworkUs, uint32_t aFlags,
+inline SampleHeader NodeStream::MakeHeader(uint64_t aIndex, int64_t aNetworkUs, uint32_t aFlags,
                                     const ClockMapper& aClock) const {
   SampleHeader header;
   header.shortAddress = mShortAddress;
@@ -145,9 +167,7 @@ void NodeStream::OnOrientation(const bsn_NodeFrame& aFrame, const bsn_Orientatio
   const BatchHeader header{aBatch.first_sample_index, aBatch.sample_period_us, aBatch.first_sample_time_us,
                            FlagsOf(aBatch.flags), app::GetSampleCount(aBatch)};
   EmitOrientation(aFrame, header, aClock, aSink, aCounters,
-                  [&](size_t aIndex, Dcm& aDcm, Quaternion& aQuaternion, bool& aHaveQ) {
-                    return ReadDcm(aBatch, aIndex, aDcm, aQuaternion, aHaveQ);
-                  });
+                  [&](size_t aIndex, Quaternion& aQuaternion) { return ReadQuaternion(aBatch, aIndex, aQuaternion); });
 }
 
 void NodeStream::OnOrientationDelta(const bsn_NodeFrame& aFrame, const bsn_OrientationDeltaBatch& aBatch,
@@ -161,11 +181,9 @@ void NodeStream::OnOrientationDelta(const bsn_NodeFrame& aFrame, const bsn_Orien
   const BatchHeader header{aBatch.first_sample_index, aBatch.sample_period_us, aBatch.first_sample_time_us,
                            FlagsOf(aBatch.flags), count};
   EmitOrientation(aFrame, header, aClock, aSink, aCounters,
-                  [&](size_t aIndex, Dcm& aDcm, Quaternion& aQuaternion, bool& aHaveQ) {
+                  [&](size_t aIndex, Quaternion& aQuaternion) {
                     const app::Quaternion q = app::DeltaSampleToQuaternion(samples[aIndex], aBatch.dropped_component);
                     aQuaternion = NormaliseQuaternion(Quaternion{q.w, q.x, q.y, q.z});
-                    aDcm = UnitQuaternionToDcm(aQuaternion);
-                    aHaveQ = true;
                     return true;
                   });
 }
@@ -177,6 +195,37 @@ void NodeStream::EmitOrientation(const bsn_NodeFrame& aFrame, const BatchHeader&
   const int64_t firstTime = RestoreTime(aHeader.firstSampleTimeUs, aFrame.rx_time_us);
   const auto rxTime = static_cast<int64_t>(aFrame.rx_time_us);
   mOrientationStats.OnFrame(rxTime, aFrame.rssi_dbm, aFrame.lqi, firstTime);
+  // Sample i as an event with the given index and flags; false if unreadable.
+  auto emit = [&](size_t aI, uint64_t aIndex, int64_t aSampleTime, uint32_t aFlags) {
+    // Written into the stream's own event: no construction, destruction or
+    // copy of a variant per sample on the way to the sink.
+    OrientationSample& sample = *std::get_if<OrientationSample>(&mOrientationEvent);
+    if (!aRead(aI, sample.quaternion)) {
+      return;
+    }
+    if (mReference) {
+      const Dcm srg = UnitQuaternionToDcm(sample.quaternion);
+      if (!mReference->Ready()) {
+        mReference->AddSample(srg);
+      } else {
+        sample.quaternion = DcmToQuaternion(mReference->Apply(srg));  // DCM_SRL, seed eq. 4.2
+        aFlags |= kSampleRelative;
+      }
+    }
+    sample.header = MakeHeader(aIndex, aSampleTime, aFlags, aClock);
+    ++aCounters.samples;
+    aSink(mOrientationEvent);
+  };
+  // The usual batch continues the sequence: no gap, duplicate or reorder to
+  // classify sample by sample.
+  uint64_t firstIndex = 0;
+  if (mOrientationStats.OnInOrderRun(aHeader.firstSampleIndex, aHeader.count, firstTime, aHeader.samplePeriodUs,
+                                     rxTime, firstIndex)) {
+    for (size_t i = 0; i < aHeader.count; ++i) {
+      emit(i, firstIndex + i, firstTime + static_cast<int64_t>(i) * aHeader.samplePeriodUs, aHeader.flags);
+    }
+    return;
+  }
   for (size_t i = 0; i < aHeader.count; ++i) {
     const uint32_t counter = aHeader.firstSampleIndex + static_cast<uint32_t>(i);
     const int64_t sampleTime = firstTime + static_cast<int64_t>(i) * aHeader.samplePeriodUs;
@@ -184,32 +233,14 @@ void NodeStream::EmitOrientation(const bsn_NodeFrame& aFrame, const BatchHeader&
     if (outcome.verdict == LossTracker::Verdict::kDuplicate || outcome.verdict == LossTracker::Verdict::kLate) {
       continue;  // counted by the tracker; a duplicate adds no information
     }
-    EmitLostSlots<OrientationSample>(outcome, sampleTime, aHeader.samplePeriodUs, aClock, aSink, aCounters, false);
-    // Built inside the event: no copy of the sample on the way to the sink.
-    Event event(std::in_place_type<OrientationSample>);
-    OrientationSample& sample = std::get<OrientationSample>(event);
-    uint32_t flags = aHeader.flags | (outcome.verdict == LossTracker::Verdict::kOutOfOrder ? kSampleOutOfOrder : 0);
-    bool haveQ = false;
-    if (!aRead(i, sample.dcm, sample.quaternion, haveQ)) {
-      continue;
+    if (outcome.gap != 0) {
+      EmitLostSlots<OrientationSample>(outcome, sampleTime, aHeader.samplePeriodUs, aClock, aSink, aCounters, false);
     }
-    if (mReference) {
-      if (!mReference->Ready()) {
-        mReference->AddSample(sample.dcm);
-      } else {
-        sample.dcm = mReference->Apply(sample.dcm);
-        haveQ = false;
-        flags |= kSampleRelative;
-      }
+    emit(i, outcome.index, sampleTime,
+         aHeader.flags | (outcome.verdict == LossTracker::Verdict::kOutOfOrder ? kSampleOutOfOrder : 0));
+    if (outcome.gapAfter != 0) {
+      EmitLostSlots<OrientationSample>(outcome, sampleTime, aHeader.samplePeriodUs, aClock, aSink, aCounters, true);
     }
-    if (!haveQ) {
-      sample.quaternion = DcmToQuaternion(sample.dcm);
-    }
-    sample.euler = DcmToEuler(sample.dcm);
-    sample.header = MakeHeader(outcome.index, sampleTime, flags, aClock);
-    ++aCounters.samples;
-    aSink(event);
-    EmitLostSlots<OrientationSample>(outcome, sampleTime, aHeader.samplePeriodUs, aClock, aSink, aCounters, true);
   }
 }
 
@@ -231,7 +262,9 @@ void NodeStream::OnRaw(const bsn_NodeFrame& aFrame, const bsn_RawBatch& aBatch, 
     if (outcome.verdict == LossTracker::Verdict::kDuplicate || outcome.verdict == LossTracker::Verdict::kLate) {
       continue;
     }
-    EmitLostSlots<RawSample>(outcome, sampleTime, aBatch.sample_period_us, aClock, aSink, aCounters, false);
+    if (outcome.gap != 0) {
+      EmitLostSlots<RawSample>(outcome, sampleTime, aBatch.sample_period_us, aClock, aSink, aCounters, false);
+    }
     app::RawSample counts;
     if (app::GetRawSample(aBatch, i, counts) != Error::kNone) {
       continue;
@@ -250,7 +283,9 @@ void NodeStream::OnRaw(const bsn_NodeFrame& aFrame, const bsn_RawBatch& aBatch, 
     }
     ++aCounters.samples;
     aSink(Event(std::move(sample)));
-    EmitLostSlots<RawSample>(outcome, sampleTime, aBatch.sample_period_us, aClock, aSink, aCounters, true);
+    if (outcome.gapAfter != 0) {
+      EmitLostSlots<RawSample>(outcome, sampleTime, aBatch.sample_period_us, aClock, aSink, aCounters, true);
+    }
   }
 }
 

@@ -50,8 +50,8 @@ class NodeStream {
     uint32_t flags;  // kSample* flags of the batch
     size_t count;
   };
-  // Turns a batch into sample events; aRead(i, dcm, quaternion, haveQ)
-  // reads sample i (false: skip it).
+  // Turns a batch into sample events; aRead(i, quaternion) reads sample i
+  // as a unit quaternion (false: skip it).
   template <typename ReadSample>
   void EmitOrientation(const bsn_NodeFrame& aFrame, const BatchHeader& aHeader, const ClockMapper& aClock,
                        const HostLinkDecoder::Sink& aSink, DecoderCounters& aCounters, ReadSample&& aRead);
@@ -74,6 +74,9 @@ class NodeStream {
   NodeStatsCollector mOrientationStats;
   NodeStatsCollector mRawStats;
   std::optional<ReferenceFrame> mReference;
+  // Holds an OrientationSample only: every decoded orientation sample is
+  // written into it and handed to the sink by reference.
+  Event mOrientationEvent{std::in_place_type<OrientationSample>};
   std::string mLabel;
   bool mHasStatus = false;
   uint32_t mBatteryMv = 0;

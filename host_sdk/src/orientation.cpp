@@ -63,6 +63,22 @@ EulerAngles DcmToEuler(const Dcm& aR) {
   return e;
 }
 
+EulerAngles QuaternionToEuler(const Quaternion& aQ) {
+  const double w = aQ.w, x = aQ.x, y = aQ.y, z = aQ.z;
+  // The elements of UnitQuaternionToDcm, written the same way so the angles
+  // equal DcmToEuler(UnitQuaternionToDcm(aQ)) to the bit.
+  const double r11 = 1 - 2 * (y * y + z * z);
+  const double r21 = 2 * (x * y + w * z);
+  const double r31 = 2 * (x * z - w * y);
+  const double r32 = 2 * (y * z + w * x);
+  const double r33 = 1 - 2 * (x * x + y * y);
+  EulerAngles e;
+  e.roll = std::atan2(r32, r33);                      // eq. 3.5
+  e.pitch = std::asin(std::clamp(-r31, -1.0, 1.0));   // eq. 3.6
+  e.yaw = std::atan2(r21, r11);                       // eq. 3.7
+  return e;
+}
+
 Dcm EulerToDcm(const EulerAngles& aE) {
   const double cr = std::cos(aE.roll), sr = std::sin(aE.roll);
   const double cp = std::cos(aE.pitch), sp = std::sin(aE.pitch);

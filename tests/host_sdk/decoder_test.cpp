@@ -71,9 +71,10 @@ TEST(DecoderTest, CleanStreamGivesEverySampleWithValuesAndTimes) {
     EXPECT_EQ(s.header.sampleIndex, nextIndex[s.header.shortAddress]++);
     double roll, pitch, yaw;
     SyntheticOrientation(node, s.header.networkTimeUs, roll, pitch, yaw);
-    ASSERT_NEAR(s.euler.roll, roll, 1e-3);
-    ASSERT_NEAR(s.euler.pitch, pitch, 1e-3);
-    ASSERT_NEAR(s.euler.yaw, yaw, 1e-3);
+    const EulerAngles euler = s.ToEuler();
+    ASSERT_NEAR(euler.roll, roll, 1e-3);
+    ASSERT_NEAR(euler.pitch, pitch, 1e-3);
+    ASSERT_NEAR(euler.yaw, yaw, 1e-3);
     ASSERT_TRUE(s.header.flags & kSampleCalibrated);
     // No drift or jitter: host time is exactly host start + network time.
     ASSERT_EQ(s.header.hostTimeUs, settings.hostStartUs + s.header.networkTimeUs);

@@ -133,3 +133,47 @@ TEST(FastParse, NodeFrameAgreesWithNanopb) {
 
 }  // namespace
 }  // namespace bsn::host::detail
+
+namespace bsn::host::detail {
+namespace {
+
+// Packed sample encodings the nodes never send but a damaged or foreign
+// stream can: three-octet and over-long varints, values beyond int16 and
+// beyond the unit scale, one value more than the array holds. The fast
+// path must agree with nanopb on each (accept, refuse, and every value).
+TEST(FastParse, UnusualPackedSamplesAgreeWithNanopb) {
+  const uint8_t tag = static_cast<uint8_t>(bsn_OrientationBatch_samples_tag << 3 | 2);
+  const uint8_t representation = static_cast<uint8_t>(bsn_OrientationBatch_representation_tag << 3);
+  const std::vector<std::vector<uint8_t>> payloads = {
+      {0x02, 0x03, 0x04},                    // one octet each: 1, -2, 2
+      {0xFE, 0x7F, 0x01, 0x00},              // 8191 (two octets), -1, 0
+      {0x80, 0x80, 0x01, 0x00, 0x00},        // 16384 / 2 = 8192 in three octets: beyond the unit scale
+      {0xFE, 0xFF, 0x03, 0x00, 0x00},        // 32767 in three octets
+      {0x80, 0x80, 0x04, 0x00, 0x00},        // 32768: beyond int16
+      {0x82, 0x80, 0x00, 0x00, 0x00},        // 1 as an over-long three-octet varint
+      {0x82, 0x80, 0x80, 0x00, 0x00, 0x00},  // 1 in four octets (the nanopb path)
+      {0x82},                                // truncated varint
+  };
+  for (size_t p = 0; p < payloads.size(); ++p) {
+    std::vector<uint8_t> bytes = {representation, 0x00, tag, static_cast<uint8_t>(payloads[p].size())};
+    bytes.insert(bytes.end(), payloads[p].begin(), payloads[p].end());
+    bsn_OrientationBatch fast{};
+    bsn_OrientationBatch reference{};
+    const Error fastError = ParseOrientationBatch(ByteView(bytes.data(), bytes.size()), fast);
+    const Error referenceError = app::ParseMessage(ByteView(bytes.data(), bytes.size()), reference);
+    ASSERT_EQ(fastError, referenceError) << "payload " << p;
+    if (fastError == Error::kNone) ExpectSame(fast, reference);
+  }
+  // One sample more than the array holds: refused by both, nothing written past it.
+  std::vector<uint8_t> full = {representation, 0x00, tag, 0};
+  const size_t capacity = sizeof(bsn_OrientationBatch{}.samples) / sizeof(int16_t);
+  for (size_t i = 0; i <= capacity; ++i) full.push_back(0x02);
+  full[3] = static_cast<uint8_t>(capacity + 1);
+  bsn_OrientationBatch fast{};
+  bsn_OrientationBatch reference{};
+  EXPECT_NE(ParseOrientationBatch(ByteView(full.data(), full.size()), fast), Error::kNone);
+  EXPECT_NE(app::ParseMessage(ByteView(full.data(), full.size()), reference), Error::kNone);
+}
+
+}  // namespace
+}  // namespace bsn::host::detail

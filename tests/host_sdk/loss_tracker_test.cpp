@@ -256,3 +256,92 @@ TEST(LossTrackerTest, SampleBeforeTheFirstMovesTheStartBack) {
 
 }  // namespace
 }  // namespace bsn::host
+
+namespace bsn::host {
+namespace {
+
+// The decoder's batch path (AddInOrderRun / OnInOrderRun, taken when a batch
+// continues the sequence) must leave exactly the state of one Add() /
+// OnSample() per sample: same counts, bursts, windowed loss, latency and
+// period, on a channel with losses, duplicates, reordering, long outages
+// and an 8-bit counter that wraps (window 64, so the tail moves every run).
+TEST(LossTrackerTest, InOrderRunsEqualOneAddPerSample) {
+  std::mt19937 rng(20261214);
+  NodeStatsCollector perSample(8, 64);
+  NodeStatsCollector batched(8, 64);
+  uint32_t counter = 250;
+  int64_t time = 1000000;
+  constexpr uint32_t kPeriodUs = 10000;
+  size_t runsTaken = 0;
+  for (int batch = 0; batch < 4000; ++batch) {
+    const size_t count = 1 + rng() % 6;
+    const uint32_t roll = rng() % 100;
+    uint32_t first = counter;
+    if (roll < 5) {
+      first = counter + 1 + rng() % 40;  // a gap (some longer than the window)
+    } else if (roll < 9) {
+      first = counter - static_cast<uint32_t>(1 + rng() % 8);  // a repeat or a late batch
+    }
+    const int64_t firstTime = time + static_cast<int64_t>(static_cast<int32_t>(first - counter)) * kPeriodUs;
+    const int64_t rxTime = firstTime + static_cast<int64_t>(count) * kPeriodUs + rng() % 3000;
+    for (size_t i = 0; i < count; ++i) {
+      perSample.OnSample(first + static_cast<uint32_t>(i), firstTime + static_cast<int64_t>(i) * kPeriodUs, rxTime);
+    }
+    uint64_t firstIndex = 0;
+    if (batched.OnInOrderRun(first, count, firstTime, kPeriodUs, rxTime, firstIndex)) {
+      ++runsTaken;
+      EXPECT_EQ(firstIndex, perSample.Tracker().Highest() + 1 - count);
+    } else {
+      for (size_t i = 0; i < count; ++i) {
+        batched.OnSample(first + static_cast<uint32_t>(i), firstTime + static_cast<int64_t>(i) * kPeriodUs, rxTime);
+      }
+    }
+    if (static_cast<int32_t>(first + static_cast<uint32_t>(count) - counter) > 0) {
+      time = firstTime + static_cast<int64_t>(count) * kPeriodUs;
+      counter = first + static_cast<uint32_t>(count);
+    }
+    const NodeStats a = perSample.Snapshot();
+    const NodeStats b = batched.Snapshot();
+    ASSERT_EQ(a.loss.samplesReceived, b.loss.samplesReceived) << "batch " << batch;
+    ASSERT_EQ(a.loss.samplesLost, b.loss.samplesLost) << "batch " << batch;
+    ASSERT_EQ(a.loss.duplicates, b.loss.duplicates);
+    ASSERT_EQ(a.loss.outOfOrder, b.loss.outOfOrder);
+    ASSERT_EQ(a.loss.late, b.loss.late);
+    ASSERT_EQ(a.burstHistogram, b.burstHistogram) << "batch " << batch;
+    ASSERT_EQ(a.lossPct1s, b.lossPct1s);
+    ASSERT_EQ(a.latencyUs.count, b.latencyUs.count);
+    ASSERT_EQ(a.latencyUs.sum, b.latencyUs.sum);
+    ASSERT_EQ(a.latencyUs.min, b.latencyUs.min);
+    ASSERT_EQ(a.latencyUs.max, b.latencyUs.max);
+    ASSERT_EQ(a.samplePeriodUs, b.samplePeriodUs);
+    ASSERT_EQ(a.sequenceRestarts, b.sequenceRestarts);
+  }
+  EXPECT_GT(runsTaken, 3000u);  // the batch path was the usual one
+  EXPECT_GT(perSample.Snapshot().loss.samplesLost, 0u);
+  EXPECT_GT(perSample.Snapshot().loss.duplicates, 0u);
+}
+
+TEST(LossTrackerTest, InOrderRunRefusesAnythingButTheNextIndex) {
+  LossTracker tracker(16);
+  uint64_t first = 0;
+  EXPECT_FALSE(tracker.AddInOrderRun(5, 3, first));  // not started: the first sample goes through Add
+  tracker.Add(5);
+  EXPECT_FALSE(tracker.AddInOrderRun(7, 3, first));  // a gap
+  EXPECT_FALSE(tracker.AddInOrderRun(5, 3, first));  // a duplicate
+  EXPECT_EQ(tracker.Counts().samplesReceived, 1u);   // refused runs change nothing
+  ASSERT_TRUE(tracker.AddInOrderRun(6, 3, first));
+  EXPECT_EQ(first, 6u);
+  EXPECT_EQ(tracker.Highest(), 8u);
+  EXPECT_EQ(tracker.Counts().samplesReceived, 4u);
+  LossTracker narrow(8);  // a run across the counter's wrap continues the unwrapped index
+  narrow.Add(254);
+  ASSERT_TRUE(narrow.AddInOrderRun(255, 3, first));
+  EXPECT_EQ(first, 255u);
+  EXPECT_EQ(narrow.Highest(), 257u);
+  ASSERT_TRUE(narrow.AddInOrderRun(2, 1, first));  // counter 2 = index 258
+  EXPECT_EQ(first, 258u);
+  EXPECT_EQ(narrow.Counts().samplesLost, 0u);
+}
+
+}  // namespace
+}  // namespace bsn::host

@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
+
+#include "bsn/host/events.hpp"
 
 #include "bsn/host/reference_frame.hpp"
 
@@ -106,6 +109,48 @@ TEST(JointAngleTest, KneeFlexionFromThighAndShank) {
   EXPECT_NEAR(knee.pitch, 40 * kDeg, 1e-9);
   EXPECT_NEAR(knee.roll, 0.0, 1e-9);
   EXPECT_NEAR(knee.yaw, 0.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace bsn::host
+
+namespace bsn::host {
+namespace {
+
+// The decoder delivers the quaternion only; the angles and the matrix a
+// consumer asks for must be what the seed's equations give on the DCM.
+TEST(OrientationTest, SampleAnglesOnRequestEqualTheSeedEquationsOnItsDcm) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int i = 0; i < 2000; ++i) {
+    OrientationSample sample;
+    sample.quaternion = NormaliseQuaternion(Quaternion{unit(rng), unit(rng), unit(rng), unit(rng)});
+    const Dcm dcm = sample.ToDcm();
+    EXPECT_EQ(dcm, UnitQuaternionToDcm(sample.quaternion));
+    const EulerAngles expected = DcmToEuler(dcm);
+    const EulerAngles euler = sample.ToEuler();
+    ASSERT_EQ(euler.roll, expected.roll);  // the same elements, so the same bits
+    ASSERT_EQ(euler.pitch, expected.pitch);
+    ASSERT_EQ(euler.yaw, expected.yaw);
+    ASSERT_GE(euler.pitch, -kPi / 2);  // seed eq. 3.32
+    ASSERT_LE(euler.pitch, kPi / 2);
+  }
+  // Hand-computed: a 90° yaw, q = (cos 45°, 0, 0, sin 45°).
+  OrientationSample yaw;
+  yaw.quaternion = Quaternion{std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5)};
+  EXPECT_NEAR(yaw.ToEuler().yaw, kPi / 2, 1e-12);
+  EXPECT_NEAR(yaw.ToEuler().roll, 0.0, 1e-12);
+  EXPECT_NEAR(yaw.ToDcm()[3], 1.0, 1e-12);  // R21: sensor x to earth y
+}
+
+TEST(OrientationTest, LostSampleHasNanDcmAndAngles) {
+  OrientationSample lost;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  lost.quaternion = Quaternion{nan, nan, nan, nan};
+  for (double v : lost.ToDcm()) EXPECT_TRUE(std::isnan(v));
+  EXPECT_TRUE(std::isnan(lost.ToEuler().roll));
+  EXPECT_TRUE(std::isnan(lost.ToEuler().pitch));
+  EXPECT_TRUE(std::isnan(lost.ToEuler().yaw));
 }
 
 }  // namespace

@@ -68,7 +68,7 @@ void DisplayModel::OnOrientation(const host::OrientationSample& aSample) {
   ++mSamples;
   node.haveOrientation = true;
   node.quaternion = aSample.quaternion;
-  node.euler = aSample.euler;
+  node.euler = aSample.ToEuler();
   node.relative = (aSample.header.flags & host::kSampleRelative) != 0;
   node.timeS = static_cast<double>(aSample.header.networkTimeUs) * 1e-6;
   mChangedSinceFrame = true;
@@ -81,9 +81,9 @@ void DisplayModel::OnOrientation(const host::OrientationSample& aSample) {
   }
   node.haveSeriesPoint = true;
   node.lastSeriesUs = aSample.header.networkTimeUs;
-  node.series.push_back({node.timeS, static_cast<float>(aSample.euler.roll * host::kRadToDeg),
-                         static_cast<float>(aSample.euler.pitch * host::kRadToDeg),
-                         static_cast<float>(aSample.euler.yaw * host::kRadToDeg), aSample.quaternion});
+  node.series.push_back({node.timeS, static_cast<float>(node.euler.roll * host::kRadToDeg),
+                         static_cast<float>(node.euler.pitch * host::kRadToDeg),
+                         static_cast<float>(node.euler.yaw * host::kRadToDeg), aSample.quaternion});
   if (node.series.size() > mSettings.maxSeriesPoints) {
     node.series.pop_front();
   }

@@ -33,11 +33,18 @@ struct SampleHeader {
   uint32_t flags = 0;        // kSample* bits
 };
 
+// The orientation is delivered as its unit quaternion only (w >= 0 is not
+// implied); the DCM and the seed's Euler angles are computed from it on
+// request, so a consumer that does not ask pays nothing for them (three
+// libm calls per sample were a quarter of the decoder's time). A lost slot
+// has a NaN quaternion, so its DCM and angles are NaN too.
 struct OrientationSample {
   SampleHeader header;
   Quaternion quaternion;
-  Dcm dcm{};
-  EulerAngles euler;  // seed eq. 3.5-3.7, radians
+
+  Dcm ToDcm() const { return UnitQuaternionToDcm(quaternion); }
+  // Seed eq. 3.5-3.7 on ToDcm(), ranges of eq. 3.32; radians.
+  EulerAngles ToEuler() const { return QuaternionToEuler(quaternion); }
 };
 
 struct RawSample {

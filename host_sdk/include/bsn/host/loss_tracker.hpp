@@ -53,6 +53,13 @@ class LossTracker {
 
   Outcome Add(uint32_t aCounter);
 
+  // aCount samples with consecutive counters from aCounter, if aCounter is
+  // the next index (the usual batch): the same as aCount Add() calls that
+  // all answer kInOrder, in one call. Sets aFirstIndex to the unwrapped index
+  // of the first. False (and nothing changed) when the run does not start at
+  // the next index: then Add() each sample.
+  bool AddInOrderRun(uint32_t aCounter, size_t aCount, uint64_t& aFirstIndex);
+
   const LossCounts& Counts() const { return mCounts; }
   bool Started() const { return mStarted; }
   uint64_t First() const { return mFirst; }

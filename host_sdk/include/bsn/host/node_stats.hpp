@@ -54,6 +54,13 @@ class NodeStatsCollector {
 
   // One sample of the frame; returns the tracker's verdict.
   LossTracker::Outcome OnSample(uint32_t aCounter, int64_t aSampleTimeUs, int64_t aRxTimeUs);
+  // A whole batch of aCount samples (counters from aCounter, times
+  // aFirstSampleTimeUs + i * aPeriodUs) when it continues the sequence
+  // exactly: the same statistics as aCount OnSample() calls that all answer
+  // kInOrder. aFirstIndex: the first sample's index. False (and nothing
+  // changed) otherwise: then OnSample() each sample.
+  bool OnInOrderRun(uint32_t aCounter, size_t aCount, int64_t aFirstSampleTimeUs, uint32_t aPeriodUs,
+                    int64_t aRxTimeUs, uint64_t& aFirstIndex);
 
   void OnNodeStatus(uint32_t aMacRetries, uint32_t aMacTxFailures);
 

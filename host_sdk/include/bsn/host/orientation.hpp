@@ -33,6 +33,8 @@ Dcm UnitQuaternionToDcm(const Quaternion& aQ);  // aQ already unit: skips the no
 Quaternion DcmToQuaternion(const Dcm& aR);  // w >= 0
 // Seed eq. 3.5-3.7: roll = atan2(R32, R33), pitch = asin(-R31), yaw = atan2(R21, R11).
 EulerAngles DcmToEuler(const Dcm& aR);
+// DcmToEuler(UnitQuaternionToDcm(aQ)), from the five DCM elements it reads.
+EulerAngles QuaternionToEuler(const Quaternion& aQ);
 Dcm EulerToDcm(const EulerAngles& aE);  // Rz(yaw) Ry(pitch) Rx(roll)
 Quaternion NormaliseQuaternion(const Quaternion& aQ);
 
