@@ -10,11 +10,22 @@
 namespace bsn::bench {
 namespace {
 
-CapacityRun Point(uint32_t aNodes) {
+// The bench's measured size source (full-body walking trace, p90
+// admission), recorded once per process and shorter than the bench's 40 s.
+const BatchSizeModel& Measured() {
+  static const BatchSizeModel kMeasured = [] {
+    TraceSpec spec;
+    spec.seconds = 15.0;
+    return DeltaBatchMeasured(spec);
+  }();
+  return kMeasured;
+}
+
+// aMeasured false: the synthetic size model (the MAC comparison points do
+// not depend on the sizes' source).
+CapacityRun Point(uint32_t aNodes, bool aMeasured = true) {
   CapacityRun run;
-  // The bench's measured size trace, recorded once for every point.
-  static const BatchSizeModel kMeasured = DeltaBatchMeasured();
-  run.size = kMeasured;
+  run.size = aMeasured ? Measured() : DeltaBatchTypical();
   run.mode = StreamMacMode::kBsn;
   run.rateHz = 60;
   run.frameErrorRate = 0.01;
@@ -46,7 +57,7 @@ TEST(CapacitySmoke, AdmissionCapsTheNodeCount) {
 }
 
 TEST(CapacitySmoke, NonbeaconPointRunsThroughTheMac) {
-  CapacityRun run = Point(2);
+  CapacityRun run = Point(2, false);
   run.mode = StreamMacMode::kNonbeacon;
   const CapacityRunResult result = RunCapacity(run);
   EXPECT_EQ(result.samples, 2u * 120u);
@@ -55,7 +66,7 @@ TEST(CapacitySmoke, NonbeaconPointRunsThroughTheMac) {
 }
 
 TEST(CapacitySmoke, StandardGtsCarriesItsNodesButNotThroughFrameErrors) {
-  CapacityRun run = Point(3);
+  CapacityRun run = Point(3, false);
   run.mode = StreamMacMode::kGts;
   run.frameErrorRate = 0.0;
   const CapacityRunResult clean = RunCapacity(run);
