@@ -133,7 +133,9 @@ class SecureNetwork {
     std::map<uint16_t, std::vector<uint64_t>> indices;  // Node sample index of each.
     std::vector<host::CoordinatorStatusUpdate> statuses;
   };
-  HostView DecodeHost() const {
+  // aFrom: decode only the host-link bytes from that offset on (after a
+  // node's reboot, whose sample indices restart at 0).
+  HostView DecodeHost(size_t aFrom = 0) const {
     HostView view;
     host::HostLinkDecoder decoder([&](const host::Event& aEvent) {
       if (const auto* sample = std::get_if<host::OrientationSample>(&aEvent)) {
@@ -145,7 +147,7 @@ class SecureNetwork {
         view.statuses.push_back(*status);
       }
     });
-    decoder.Feed(0, ByteView(mSink.bytes.data(), mSink.bytes.size()));
+    decoder.Feed(0, ByteView(mSink.bytes.data() + aFrom, mSink.bytes.size() - aFrom));
     return view;
   }
 

@@ -242,7 +242,7 @@ TEST(SecureNetworkTest, TsharkReadsOurTransportKeyCommand) {
   EXPECT_TRUE(field("zbee_aps.cmd.id", "0x05"));        // Transport-Key
   EXPECT_TRUE(field("zbee_aps.cmd.key_type", "0x01"));  // standard network key
   EXPECT_TRUE(field("zbee_aps.cmd.key", keyHex));
-  EXPECT_TRUE(field("zbee_aps.cmd.seqno", "1"));
+  EXPECT_TRUE(field("zbee_aps.cmd.seqno", "0"));  // The first network key (a rotation makes it 1).
   EXPECT_TRUE(field("zbee_aps.cmd.dst", "00:12:4b:00:00:a1:00:01"));
   EXPECT_TRUE(field("zbee_aps.cmd.src", "00:12:4b:00:00:c0:ff:ee"));
 }
@@ -584,6 +584,114 @@ TEST(SecurityAttackTest, RemovedNodeIsRevokedAndItsFramesRefused) {
   EXPECT_LE(hints, static_cast<uint32_t>(3 * kSecond / coordinator::kRejoinHintInterval) + 1u);
   // The others carry on.
   for (size_t i = 0; i < 2; ++i) EXPECT_GE(net.DeliveryPercent(view, i), 99.0);
+}
+
+}  // namespace
+}  // namespace bsn::security_test
+
+namespace bsn::security_test {
+namespace {
+
+// Network-key rotation on removal (docs/security.md "Key rotation"): the
+// removed node knows the old key; after the switch its frames under that
+// key are refused, the others stream on under the new key, whose octets
+// are never on air nor on the host link.
+TEST(KeyRotationTest, RemovalRotatesTheNetworkKeyAndTheOthersStreamOn) {
+  SecureNetwork net(4);
+  net.Start();
+  uint8_t oldKey[16];
+  std::memcpy(oldKey, net.NetworkKey(), sizeof(oldKey));
+  const uint16_t removed = net.mNodes[3]->ShortAddress();
+  const uint16_t pan = net.mCoordinator.App().PanId();
+  const uint64_t removedSamples = net.DecodeHost().samples.at(removed);
+  net.Mark();
+  const TimeUs removedAt = net.mScheduler.Now();
+  net.mCoordinator.App().RemoveNode(net.mIeee[3]);
+  auto& security = *net.mCoordinator.Security();
+  while (security.IsRotating() && net.mScheduler.Now() < removedAt + kSecond) net.mScheduler.RunFor(1000);
+  const TimeUs switchedAt = net.mScheduler.Now();
+  ASSERT_FALSE(security.IsRotating());
+  const auto before = net.CoordinatorSecurityCounters();
+  // The removed node, deaf to its leave request, keeps sending with the
+  // old key (forged with its own address and fresh counters).
+  net.mRogue.sent = 0;
+  RunAttack(net, 10 * kSecond, 20000, [&](uint32_t aI) {
+    const std::vector<uint8_t> payload = RogueNwkPayload(removed, static_cast<uint8_t>(aI));
+    const mac::Frame frame = RogueDataFrame(pan, removed, static_cast<uint8_t>(aI), payload);
+    net.mRogue.Send(SecuredAs(oldKey, net.mIeee[3], 6000000 + aI, frame));
+  });
+  net.Mark();
+  net.Settle();
+  const auto view = net.DecodeHost();
+  const auto& after = net.CoordinatorSecurityCounters();
+  const uint32_t refused = (after.unavailableKey - before.unavailableKey) + (after.securityError - before.securityError);
+  const auto& counters = security.Counters();
+  std::printf("rotation: switched %.1f ms after the removal, %u next keys sent (%u failures), old-key frames "
+              "of the removed node sent %u, refused %u\n",
+              static_cast<double>(switchedAt - removedAt) / 1000.0, counters.nextKeysSent, counters.nextKeySendFailures,
+              net.mRogue.sent, refused);
+  EXPECT_EQ(counters.keyRotations, 1u);
+  EXPECT_EQ(counters.keySwitches, 1u);
+  EXPECT_EQ(counters.nextKeysSent, 3u * coordinator::kKeyRotationRounds);
+  EXPECT_EQ(security.KeySequenceNumber(), 1);
+  EXPECT_NE(std::memcmp(net.NetworkKey(), oldKey, sizeof(oldKey)), 0);
+  uint8_t newKey[16];
+  std::memcpy(newKey, net.NetworkKey(), sizeof(newKey));
+  for (size_t i = 0; i < 3; ++i) {
+    const auto& joiner = net.mNodes[i]->Security().Counters();
+    std::printf("rotation: node %zu delivered %.2f%% (next keys held %u, switches %u)\n", i,
+                net.DeliveryPercent(view, i), joiner.nextKeysHeld, joiner.keySwitches);
+    EXPECT_EQ(net.mNodes[i]->Security().KeySequenceNumber(), 1) << "node " << i;
+    EXPECT_EQ(joiner.keySwitches, 1u) << "node " << i;
+    EXPECT_TRUE(net.mNodes[i]->IsJoined()) << "node " << i;
+    EXPECT_GE(net.DeliveryPercent(view, i), 99.0) << "node " << i;
+  }
+  // The removed node learnt nothing: it could not decrypt the next key.
+  EXPECT_EQ(net.mNodes[3]->Security().Counters().nextKeysHeld, 0u);
+  EXPECT_EQ(view.samples.at(removed), removedSamples);
+  EXPECT_FALSE(SecureNetwork::Contains(net.mSink.bytes, kMarker, sizeof(kMarker)));
+  EXPECT_GE(refused, net.mRogue.sent * 9 / 10);
+  // The new key's octets: not on air, not on the host link.
+  size_t onAir = 0;
+  for (const auto& psdu : net.mRogue.heard) onAir += SecureNetwork::Contains(psdu, newKey, 8);
+  EXPECT_EQ(onAir, 0u);
+  EXPECT_FALSE(SecureNetwork::Contains(net.mSink.bytes, newKey, 8));
+}
+
+// A node that is off during the rotation holds the old key when it comes
+// back: it joins again by its install code and is given the current key.
+TEST(KeyRotationTest, ANodeOffDuringTheRotationRejoinsByInstallCode) {
+  SecureNetwork net(3);
+  net.Start();
+  net.mNodes[1].reset();  // Powered off.
+  net.mCoordinator.App().RemoveNode(net.mIeee[2]);
+  net.mScheduler.RunFor(kSecond);
+  ASSERT_EQ(net.mCoordinator.Security()->KeySequenceNumber(), 1);
+  const TimeUs powerOn = net.mScheduler.Now();
+  const size_t hostBytesAtPowerOn = net.mSink.bytes.size();
+  net.RebootNode(1, true);
+  while (!(net.mNodes[1]->IsJoined() && net.mNodes[1]->Security().HasNetworkKey()) &&
+         net.mScheduler.Now() < powerOn + 5 * kSecond) {
+    net.mScheduler.RunFor(10000);
+  }
+  std::printf("rotation: node off during the rotation back with the key %.1f ms after power-on\n",
+              static_cast<double>(net.mScheduler.Now() - powerOn) / 1000.0);
+  ASSERT_TRUE(net.mNodes[1]->IsJoined());
+  EXPECT_LE(net.mScheduler.Now() - powerOn, 2 * kSecond);
+  EXPECT_EQ(net.mNodes[1]->Security().KeySequenceNumber(), 1);
+  // Both remaining nodes stream under the new key: every sample taken in
+  // 5 s reaches the host (node 1's indices restarted at its power-on: the
+  // host link is decoded from there).
+  net.mScheduler.RunFor(kSecond / 2);
+  net.Mark();
+  net.mScheduler.RunFor(5 * kSecond);
+  net.Mark();
+  net.Settle();
+  const auto view = net.DecodeHost(hostBytesAtPowerOn);
+  for (size_t i = 0; i < 2; ++i) {
+    std::printf("rotation: node %zu after the rejoin delivered %.2f%%\n", i, net.DeliveryPercent(view, i));
+    EXPECT_GE(net.DeliveryPercent(view, i), 99.0) << "node " << i;
+  }
 }
 
 }  // namespace
