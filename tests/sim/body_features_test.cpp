@@ -125,5 +125,18 @@ TEST(BodyFormationTest, CoordinatorFormsOnAQuietChannelOfItsMask) {
   EXPECT_GE(result.deliveryRatio, 0.99);
 }
 
+// channel = "auto": the coordinator scans all 16 channels (2 x 16 x 138 ms)
+// and, with none busy, takes the lowest; the nodes find it within a few of
+// their 2.2 s scans of the same mask (the last about 14 s into the run: many nodes scanning 16 channels at once).
+TEST(BodyFormationTest, AutoChannelScansEveryChannel) {
+  const BodyNetworkResult result = RunBodyNetwork(FromPreset({"duration=20", "coordinator.channel=auto"}));
+  ASSERT_TRUE(result.formed);
+  EXPECT_EQ(result.channel, 11);
+  for (const BodyNodeResult& node : result.nodes) {
+    EXPECT_TRUE(node.joined) << node.label;
+    EXPECT_GT(node.samplesReceived, 100u) << node.label;
+  }
+}
+
 }  // namespace
 }  // namespace bsn::sim
