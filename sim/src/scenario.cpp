@@ -435,7 +435,9 @@ void ReadChannelList(TableReader& aReader, const Context& aContext, const toml::
       Fail(aContext, aReader.Path("channels"), channels, "every entry must be a channel 11..26");
     }
     const uint32_t bit = 1u << static_cast<unsigned>(value);
-    if (aMask & bit) Fail(aContext, aReader.Path("channels"), channels, "channel " + std::to_string(value) + " is listed twice");
+    if (aMask & bit) {
+      Fail(aContext, aReader.Path("channels"), channels, "channel " + std::to_string(value) + " is listed twice");
+    }
     aMask |= bit;
   }
 }

@@ -125,7 +125,8 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
         mSensors(mLocalTruth, aConfig.streamId + 2),
         mPoll(mMac),
         mLink(mMac.Counters()),
-        mApp(aConfig.crystalPpm != 0.0 ? static_cast<Scheduler&>(mLocalClock) : aScheduler, mSensors, mUplink, mClock, mBoard, &mLink, &mPoll),
+        mApp(aConfig.crystalPpm != 0.0 ? static_cast<Scheduler&>(mLocalClock) : aScheduler, mSensors, mUplink, mClock,
+             mBoard, &mLink, &mPoll),
         mRetryRng(aScheduler.CreateRng(aConfig.streamId + 3)),
         mRetryTimer(aScheduler, &Timer::Member<NodeDevice, &NodeDevice::HandleRetryTimer>, this),
         mKeySwitchTimer(aScheduler, &Timer::Member<NodeDevice, &NodeDevice::HandleKeySwitchTimer>, this) {
