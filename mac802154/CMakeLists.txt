@@ -1,5 +1,5 @@
 # mac802154/: the IEEE 802.15.4-2006 MAC (portable core).
-#   bsn_mac  frame codec and the nonbeacon MAC
+#   bsn_mac  frame codec and the MAC (nonbeacon and beacon-enabled PANs)
 bsn_core_library(bsn_mac
   src/frame_fault.cpp
   src/pan_id_compression.cpp
@@ -21,6 +21,13 @@ bsn_core_library(bsn_mac
   src/mac_association.cpp
   src/mac_indirect.cpp
   src/mac_security_step.cpp
+  src/mac_beacon_mode.cpp
+  # The beacon-enabled pieces the Mac itself drives (the rest of the
+  # superframe work is bsn_mac_beacon below).
+  src/beacon/superframe_timing.cpp
+  src/beacon/slotted_csma_ca.cpp
+  src/beacon/beacon_transmitter.cpp
+  src/beacon/beacon_tracker.cpp
 )
 target_link_libraries(bsn_mac PUBLIC bsn_stack)
 

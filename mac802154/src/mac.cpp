@@ -6,6 +6,17 @@
 
 namespace bsn::mac {
 
+namespace {
+// Slotted CSMA-CA draws from its own stream, seeded from a copy of the
+// Mac's generator, so the nonbeacon draws (and every existing run) stay
+// as they were.
+Rng ForkRng(Rng aRng) {
+  const uint64_t high = aRng.NextUint32();
+  const uint64_t seed = high << 32 | aRng.NextUint32();
+  return Rng(seed, 0x5851f42d4c957f2dULL);
+}
+}  // namespace
+
 Mac::Mac(Scheduler& aScheduler, phy::Radio& aRadio, Rng aRng, ExtendedAddress aExtendedAddress, MacUpper& aUpper)
     : mScheduler(aScheduler),
       mRadio(aRadio),
@@ -17,7 +28,11 @@ Mac::Mac(Scheduler& aScheduler, phy::Radio& aRadio, Rng aRng, ExtendedAddress aE
       mAckTimer(aScheduler, &Timer::Member<Mac, &Mac::HandleAckTimer>, this),
       mIndirectTimer(aScheduler, &Timer::Member<Mac, &Mac::HandleIndirectTimer>, this),
       mResponseTimer(aScheduler, &Timer::Member<Mac, &Mac::HandleResponseTimer>, this),
-      mScanTimer(aScheduler, &Timer::Member<Mac, &Mac::HandleScanTimer>, this) {
+      mScanTimer(aScheduler, &Timer::Member<Mac, &Mac::HandleScanTimer>, this),
+      mBeaconTx(aScheduler, aRadio, 0),
+      mTracker(aScheduler, *this),
+      mSlotted(aScheduler, aRadio, ForkRng(aRng), *this),
+      mBeaconWindowTimer(aScheduler, &Timer::Member<Mac, &Mac::HandleBeaconWindowTimer>, this) {
   mRadio.SetObserver(this);
   MlmeResetRequest(true);
 }
@@ -30,6 +45,10 @@ void Mac::MlmeResetRequest(bool aSetDefaultPib) {
   mIndirectTimer.Stop();
   mResponseTimer.Stop();
   mScanTimer.Stop();
+  mBeaconTx.Stop();
+  mTracker.Stop();
+  mSlotted.Cancel();
+  mBeaconWindowTimer.Stop();
   IgnoreError(mRadio.Sleep());
   ResetState();
   if (aSetDefaultPib) {
@@ -56,6 +75,9 @@ void Mac::ResetState() {
   mPollState = PollState::kIdle;
   mAssocState = AssocState::kIdle;
   mScanning = false;
+  mWaitingForBeacon = false;
+  mSlottedFailure = Status::kSuccess;
+  mInBeaconWindow = false;
 }
 
 Status Mac::MlmeSet(PibAttribute aAttribute, uint32_t aValue) {
@@ -68,6 +90,9 @@ Status Mac::SetBeaconPayload(ByteView aPayload) {
   if (aPayload.size > kMaxBeaconPayloadLength) return Status::kInvalidParameter;
   if (aPayload.size != 0) std::memcpy(mPib.beaconPayload, aPayload.data, aPayload.size);
   mPib.beaconPayloadLength = static_cast<uint8_t>(aPayload.size);
+  // Beacons on schedule carry it from the next one; kInvalidArgs when it
+  // does not fit beside the network timestamp.
+  if (mBeaconTx.SetBeaconPayload(aPayload) != Error::kNone) return Status::kInvalidParameter;
   return Status::kSuccess;
 }
 
@@ -95,13 +120,15 @@ Status Mac::MlmeStartRequest(PanId aPanId, uint8_t aChannel, bool aPanCoordinato
 bool Mac::WantsReceiver() const {
   return mPib.rxOnWhenIdle || mPib.promiscuousMode || mTxState != TxState::kIdle || mQueueCount > 0 || mScanning ||
          mPollState != PollState::kIdle || mAssocState == AssocState::kWaitFrame ||
-         mAssocState == AssocState::kPoll || mAssocState == AssocState::kRequest;
+         mAssocState == AssocState::kPoll || mAssocState == AssocState::kRequest ||
+         (mTracker.IsTracking() && (!mTracker.IsSynchronised() || mInBeaconWindow));
 }
 
 // A device with macRxOnWhenIdle false keeps its receiver off except while it
 // transmits, waits for an ACK, polls or scans (7.1.1.1, 7.5.6.3).
 void Mac::UpdateReceiver() {
-  if (mRadioOp != RadioOp::kNone) return;  // decided again when the operation ends
+  // Decided again when the operation ends (ours, a beacon, a slotted CCA or frame).
+  if (mRadioOp != RadioOp::kNone || RadioOwnedElsewhere()) return;
   if (WantsReceiver()) {
     if (!mRadio.IsReceiving()) IgnoreError(mRadio.Receive());
   } else if (mRadio.IsReceiving()) {
@@ -120,7 +147,10 @@ MacAddress Mac::OwnAddress(AddressMode aMode) const {
 }
 
 void Mac::HandleCcaDone(bool aClear) {
-  if (mRadioOp != RadioOp::kCca) return;
+  if (mRadioOp != RadioOp::kCca) {
+    if (mSlotted.IsBusy()) mSlotted.HandleCcaDone(aClear);
+    return;
+  }
   mRadioOp = RadioOp::kNone;
   if (mTrace != nullptr) mTrace->HandleCca(aClear, mScheduler.Now());
   if (aClear) {
@@ -137,6 +167,22 @@ void Mac::HandleCcaDone(bool aClear) {
 }
 
 void Mac::HandleTxDone(Error aStatus, TimeUs aSfdTime) {
+  if (mBeaconTx.HandleTxDone(aStatus, aSfdTime)) {
+    HandleBeaconTxDone();
+    AfterRadioOp();
+    return;
+  }
+  if (mRadioOp == RadioOp::kNone && mScheduleClient != nullptr &&
+      mScheduleClient->HandleScheduleTxDone(aStatus, aSfdTime)) {
+    AfterRadioOp();
+    return;
+  }
+  if (mRadioOp == RadioOp::kNone && mSlotted.IsBusy()) {
+    // The slotted transmitter's frame: it reports through HandleSlottedTxDone.
+    mSlotted.HandleTxDone(aStatus, aSfdTime);
+    AfterRadioOp();
+    return;
+  }
   const RadioOp op = mRadioOp;
   mRadioOp = RadioOp::kNone;
   if (op == RadioOp::kTx) {

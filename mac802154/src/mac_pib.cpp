@@ -60,10 +60,10 @@ Status MacPib::Set(PibAttribute aAttribute, uint32_t aValue) {
     case PibAttribute::kMaxFrameTotalWaitTime:  // derived here from the CSMA parameters
     case PibAttribute::kBeaconPayloadLength:
     case PibAttribute::kCoordExtendedAddress: return Status::kReadOnly;
-    case PibAttribute::kBeaconOrder:
-    case PibAttribute::kSuperframeOrder:
-      // Only the nonbeacon-enabled mode (15) is implemented.
-      return aValue == 15 ? Status::kSuccess : Status::kInvalidParameter;
+    // 0..15 (Table 86). MLME-START and tracked beacons set them; a device
+    // that leaves a beacon-enabled PAN sets macBeaconOrder back to 15.
+    case PibAttribute::kBeaconOrder: return ranged(beaconOrder, 0, 15);
+    case PibAttribute::kSuperframeOrder: return ranged(superframeOrder, 0, 15);
     case PibAttribute::kAssociationPermit: return boolean(associationPermit);
     case PibAttribute::kAutoRequest: return boolean(autoRequest);
     case PibAttribute::kBattLifeExt: return boolean(battLifeExt);

@@ -6,6 +6,8 @@
 namespace bsn::mac {
 
 void Mac::HandleRxDone(const phy::RxFrame& aRx) {
+  // Slot frames of a streaming schedule are its own (group ACK, no per-frame ACK).
+  if (mScheduleClient != nullptr && mScheduleClient->HandleScheduleRxFrame(aRx)) return;
   Frame frame;
   const Error error = ParseFrame(ByteView(aRx.psdu, aRx.length), frame);
   if (error == Error::kBadFcs) {
@@ -16,6 +18,9 @@ void Mac::HandleRxDone(const phy::RxFrame& aRx) {
     ++mCounters.rxMalformed;
     return;
   }
+  // A device following a beacon: the tracker sees the beacon first (timing,
+  // loss, resync); it still goes up as MLME-BEACON-NOTIFY below.
+  if (mTracker.IsTracking()) (void)mTracker.HandleRxFrame(aRx);
   if (mPib.promiscuousMode) {
     // Sniffing: every good frame goes up as it is, nothing is acknowledged (7.5.6.5).
     ++mCounters.rxFrames;
@@ -126,7 +131,8 @@ void Mac::HandleCommandFrame(const Frame& aFrame, const phy::RxFrame& aRx) {
   (void)aRx;
   switch (aFrame.command.id) {
     case CommandId::kBeaconRequest:
-      if (mPib.panCoordinator) SendBeacon();
+      // A beacon-enabled coordinator keeps to its periodic beacons (7.5.2.1.2).
+      if (mPib.panCoordinator && !mBeaconTx.IsRunning()) SendBeacon();
       break;
     case CommandId::kAssociationRequest: HandleAssociationRequestFrame(aFrame); break;
     case CommandId::kAssociationResponse: HandleAssociationResponseFrame(aFrame); break;

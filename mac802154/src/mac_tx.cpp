@@ -38,6 +38,10 @@ void Mac::StartNextTx() {
 
 void Mac::StartCsma(bool aFirstAttempt) {
   (void)aFirstAttempt;
+  if (BeaconEnabled()) {
+    StartSlotted();
+    return;
+  }
   mCsma.Start(mPib.minBe, mPib.maxBe, mPib.maxCsmaBackoffs, mPib.battLifeExt);
   ScheduleBackoff(mIfsUntil);
 }
@@ -55,6 +59,12 @@ void Mac::ScheduleBackoff(TimeUs aNotBefore) {
 }
 
 void Mac::HandleBackoffTimer() {
+  if (mSlottedFailure != Status::kSuccess) {
+    const Status status = mSlottedFailure;
+    mSlottedFailure = Status::kSuccess;
+    FinishCurrent(status, false);
+    return;
+  }
   if (mRadioOp != RadioOp::kNone) {
     mCcaDeferred = true;  // an ACK is going out; assess the channel right after it
     return;
@@ -110,6 +120,8 @@ void Mac::FinishCurrent(Status aStatus, bool aFramePending) {
   mAckTimer.Stop();
   mBackoffTimer.Stop();
   mCcaDeferred = false;
+  mWaitingForBeacon = false;
+  mSlottedFailure = Status::kSuccess;
   mTxState = TxState::kIdle;
   switch (aStatus) {
     case Status::kSuccess: ++mCounters.txSuccess; break;

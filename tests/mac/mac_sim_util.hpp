@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "air_log.hpp"
 #include "bsn/mac/mac.hpp"
 #include "bsn/phy/medium.hpp"
 #include "bsn/phy/sim_radio.hpp"
@@ -28,6 +29,8 @@ struct Recorder : MacUpper {
   std::vector<std::pair<Status, MacAddress>> disassociateConfirms;
   std::vector<ExtendedAddress> orphans;
   std::vector<TimeUs> dataConfirmTimes;
+  std::vector<Status> syncLosses;
+  std::vector<std::vector<uint8_t>> beaconPayloads;
 
   Mac* mac = nullptr;
   Scheduler* scheduler = nullptr;
@@ -57,6 +60,11 @@ struct Recorder : MacUpper {
   void HandleMlmeCommStatusIndication(const MacAddress& aDst, Status aStatus) override {
     commStatus.emplace_back(aDst, aStatus);
   }
+  void HandleMlmeSyncLossIndication(Status aReason) override { syncLosses.push_back(aReason); }
+  void HandleMlmeBeaconNotifyIndication(const PanDescriptor& aPan, ByteView aPayload) override {
+    (void)aPan;
+    beaconPayloads.emplace_back(aPayload.begin(), aPayload.end());
+  }
   void HandleMlmeScanConfirm(const ScanConfirm& aConfirm) override { scans.push_back(aConfirm); }
   void HandleMlmePollConfirm(Status aStatus) override { polls.push_back(aStatus); }
   void HandleMlmeDisassociateIndication(ExtendedAddress aDevice, uint8_t aReason) override {
@@ -82,21 +90,6 @@ struct Node {
   phy::SimRadio radio;
   Recorder upper;
   Mac mac;
-};
-
-// Every frame put on the air, for timing checks.
-struct AirLog : phy::MediumObserver {
-  struct Tx {
-    uint32_t node;
-    TimeUs start;
-    TimeUs end;
-    std::vector<uint8_t> psdu;
-  };
-  std::vector<Tx> frames;
-  void HandleTxEnd(const phy::TxTrace& aTx, bool aAborted) override {
-    if (!aTx.isFrame || aAborted) return;
-    frames.push_back({aTx.node, aTx.start, aTx.end, std::vector<uint8_t>(aTx.psdu, aTx.psdu + aTx.length)});
-  }
 };
 
 constexpr PanId kPan = 0xabcd;

@@ -279,7 +279,8 @@ TEST(MacPib, DefaultsAndRangesOfTable86) {
   EXPECT_EQ(f.mac.MlmeSet(PibAttribute::kMaxCsmaBackoffs, 6), Status::kInvalidParameter);
   EXPECT_EQ(f.mac.MlmeSet(PibAttribute::kMaxFrameRetries, 8), Status::kInvalidParameter);
   EXPECT_EQ(f.mac.MlmeSet(PibAttribute::kResponseWaitTime, 1), Status::kInvalidParameter);
-  EXPECT_EQ(f.mac.MlmeSet(PibAttribute::kBeaconOrder, 6), Status::kInvalidParameter);
+  EXPECT_EQ(f.mac.MlmeSet(PibAttribute::kBeaconOrder, 16), Status::kInvalidParameter);  // 0..15 (Table 86)
+  EXPECT_EQ(f.mac.MlmeSet(PibAttribute::kBeaconOrder, 15), Status::kSuccess);
   EXPECT_EQ(f.mac.MlmeSet(PibAttribute::kMaxFrameRetries, 7), Status::kSuccess);
   EXPECT_EQ(f.mac.Pib().maxFrameRetries, 7);
   EXPECT_STREQ(StatusToString(Status::kTransactionExpired), "TRANSACTION_EXPIRED");

@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "../mac/air_log.hpp"
 #include "bsn/mac/beacon/beacon_tracker.hpp"
 #include "bsn/mac/beacon/beacon_transmitter.hpp"
 #include "bsn/mac/beacon/gts_device.hpp"
@@ -22,27 +23,6 @@ namespace bsn::mac::test {
 
 constexpr PanId kPan = 0x1234;
 constexpr uint8_t kChannel = 20;
-
-struct AirLog : phy::MediumObserver {
-  struct Tx {
-    uint32_t node;
-    TimeUs start;
-    TimeUs end;
-    std::vector<uint8_t> psdu;
-  };
-  std::vector<Tx> frames;
-  void HandleTxEnd(const phy::TxTrace& aTx, bool aAborted) override {
-    if (!aTx.isFrame || aAborted) return;
-    frames.push_back({aTx.node, aTx.start, aTx.end, std::vector<uint8_t>(aTx.psdu, aTx.psdu + aTx.length)});
-  }
-  std::vector<Tx> OfType(FrameType aType) const {
-    std::vector<Tx> out;
-    for (const Tx& tx : frames) {
-      if (!tx.psdu.empty() && (tx.psdu[0] & 7) == static_cast<uint8_t>(aType)) out.push_back(tx);
-    }
-    return out;
-  }
-};
 
 struct CoordinatorNode : phy::RadioObserver {
   CoordinatorNode(VirtualScheduler& aScheduler, phy::Medium& aMedium)

@@ -1,10 +1,8 @@
 # Beacon-enabled MAC pieces (802.15.4-2006 7.5.1): superframe timing,
 # beacons on schedule, beacon tracking, slotted CSMA-CA; network time.
+# Superframe timing, slotted CSMA-CA, beacon transmitter and tracker are
+# compiled into bsn_mac (the Mac drives them).
 bsn_core_library(bsn_mac_beacon
-  superframe_timing.cpp
-  slotted_csma_ca.cpp
-  beacon_transmitter.cpp
-  beacon_tracker.cpp
   network_clock.cpp
   gts_manager.cpp
   gts_device.cpp

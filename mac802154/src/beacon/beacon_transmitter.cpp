@@ -25,6 +25,7 @@ Error BeaconTransmitter::Start(const BeaconStartParams& aParams) {
   mParams = aParams;
   mTiming = timing;
   mNextBeacon = aParams.firstBeaconTime;
+  mLastBeaconLength = 0;
   const TimeUs earliest = mScheduler.Now() + phy::kTurnaroundUs;
   if (mNextBeacon < earliest) mNextBeacon = earliest;
   mTimer.StartAt(mNextBeacon - phy::kTurnaroundUs);
@@ -80,6 +81,7 @@ Error BeaconTransmitter::BuildBeacon(TimeUs aSfdTime, uint8_t* aPsdu, uint8_t& a
   frame.beacon.superframe.panCoordinator = true;
   frame.beacon.superframe.associationPermit = mParams.associationPermit;
   if (mContent != nullptr) mContent->UpdateBeacon(frame.beacon);
+  mBuiltFinalCapSlot = frame.beacon.superframe.finalCapSlot;
   frame.payload = ByteView(payload, length);
   ByteWriter writer(MutableByteView(aPsdu, phy::kMaxPsduLength));
   BSN_RETURN_IF_ERROR(WriteFrame(frame, writer));
@@ -99,6 +101,21 @@ void BeaconTransmitter::HandleTimer() {
   }
   mInFlight = true;
   ++mBsn;
+  mLastBeaconShr = mScheduler.Now() + phy::kTurnaroundUs;
+  mLastBeaconLength = length;
+  mLastFinalCapSlot = mBuiltFinalCapSlot;
+}
+
+SuperframeSync BeaconTransmitter::CurrentSync() const {
+  SuperframeSync sync;
+  if (mLastBeaconLength == 0) return sync;
+  sync.valid = true;
+  sync.beaconStart = mLastBeaconShr;
+  sync.beaconAirtimeUs = phy::FrameAirtimeUs(mLastBeaconLength);
+  sync.timing = mTiming;
+  sync.finalCapSlot = mLastFinalCapSlot;  // as announced (a content hook may have moved it)
+  sync.battLifeExt = mParams.battLifeExt;
+  return sync;
 }
 
 bool BeaconTransmitter::HandleTxDone(Error aStatus, TimeUs aSfdTime) {

@@ -178,6 +178,12 @@ void SlottedCsmaTransmitter::HandleTxDone(Error aStatus, TimeUs aSfdTime) {
   Finish(aStatus == Error::kNone ? Status::kSuccess : Status::kChannelAccessFailure, aSfdTime);
 }
 
+void SlottedCsmaTransmitter::Cancel() {
+  mTimer.Stop();
+  mActive = false;
+  mStep = Step::kIdle;
+}
+
 void SlottedCsmaTransmitter::Finish(Status aStatus, TimeUs aSfdTime) {
   mTimer.Stop();
   mActive = false;

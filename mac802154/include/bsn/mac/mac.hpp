@@ -1,5 +1,8 @@
-// The nonbeacon-enabled IEEE 802.15.4-2006 MAC over the bsn::phy::Radio
-// interface: unslotted CSMA-CA, ACK and retransmission, duplicate
+// The IEEE 802.15.4-2006 MAC over the bsn::phy::Radio interface:
+// nonbeacon and beacon-enabled PANs (mac_beacon_mode.cpp: beacons on
+// schedule from MLME-START with BO < 15, MLME-SYNC beacon tracking and
+// SYNC-LOSS, slotted CSMA-CA in the CAP for every frame of a beacon-enabled
+// PAN, with the same ACK wait and retries), unslotted CSMA-CA, ACK and retransmission, duplicate
 // rejection, filtering, ED/active/orphan scans, association and
 // disassociation, indirect transmission with polling, coordinator
 // realignment; an MCPS/MLME-style API (requests here, confirms and
@@ -12,11 +15,14 @@
 // events), mac_tx.cpp (queue, CSMA-CA, ACK wait, retries), mac_rx.cpp
 // (filtering, ACK, duplicates, dispatch), mac_scan.cpp, mac_association.cpp
 // (association, disassociation, orphan/realignment), mac_indirect.cpp
-// (transaction queue, data requests, polling).
+// (transaction queue, data requests, polling), mac_beacon_mode.cpp.
 #pragma once
 
 #include <cstdint>
 
+#include "bsn/mac/beacon/beacon_tracker.hpp"
+#include "bsn/mac/beacon/beacon_transmitter.hpp"
+#include "bsn/mac/beacon/slotted_csma_ca.hpp"
 #include "bsn/mac/csma_ca.hpp"
 #include "bsn/mac/duplicate_filter.hpp"
 #include "bsn/mac/frame.hpp"
@@ -29,7 +35,33 @@
 
 namespace bsn::mac {
 
-class Mac final : public phy::RadioObserver {
+// A schedule that uses the radio outside the CAP (the BSN streams of
+// bsn/mac/beacon: BsnStreamDevice sends in its slots, BsnStreamCoordinator
+// takes the slot frames). The Mac tells it each tracked beacon and offers
+// it every received frame and every transmission end before looking at
+// them itself; its slots lie after the CAP, where the Mac sends nothing.
+class MacScheduleClient {
+ protected:
+  ~MacScheduleClient() = default;  // never deleted through the interface: no heap in the core
+
+ public:
+  virtual void HandleTrackedBeacon(const TrackedBeacon& aBeacon) { (void)aBeacon; }
+  // true: the frame was the schedule's (the Mac neither acknowledges nor delivers it).
+  virtual bool HandleScheduleRxFrame(const phy::RxFrame& aFrame) {
+    (void)aFrame;
+    return false;
+  }
+  // true: the transmission that ended was the schedule's.
+  virtual bool HandleScheduleTxDone(Error aStatus, TimeUs aSfdTime) {
+    (void)aStatus, (void)aSfdTime;
+    return false;
+  }
+};
+
+class Mac final : public phy::RadioObserver,
+                  private BeaconTrackerObserver,
+                  private SlottedCsmaObserver,
+                  private BeaconContent {
  public:
   // aRng drives CSMA-CA backoffs and the initial DSN/BSN (a seeded stream
   // in simulation). aExtendedAddress is aExtendedAddress of 7.4.1.
@@ -53,6 +85,36 @@ class Mac final : public phy::RadioObserver {
   // MLME-START for a nonbeacon PAN (BO = SO = 15): become the PAN
   // coordinator of aPanId on aChannel, receiver on when idle.
   Status MlmeStartRequest(PanId aPanId, uint8_t aChannel, bool aPanCoordinator = true);
+  // MLME-START with beacon and superframe order. With BO < 15 (PAN
+  // coordinator only, else INVALID_PARAMETER) beacons go out on schedule
+  // carrying macBeaconPayload (after the content hook's octets), macBSN,
+  // macAssociationPermit and macBattLifeExt; beacon requests are then
+  // ignored (7.5.2.1.2) and the coordinator's own frames use slotted
+  // CSMA-CA in its CAP. INVALID_PARAMETER: orders outside
+  // 0 <= SO <= BO <= 14 or a CAP under aMinCAPLength.
+  Status MlmeStartRequest(const MlmeStartParams& aParams);
+  // MLME-SYNC.request(TrackBeacon = TRUE) (7.1.15.1): search for the beacon
+  // of macCoordShortAddress in macPANId on aChannel, then follow it every
+  // beacon interval (a one-off sync without tracking is not offered). From
+  // then on frames go in the CAP with slotted CSMA-CA. With
+  // macRxOnWhenIdle false the receiver is on only around each expected
+  // beacon (and while transmitting, waiting or polling). Loss:
+  // MacUpper::HandleMlmeSyncLossIndication. INVALID_PARAMETER: no PAN or
+  // no short coordinator address set, a bad channel, or a coordinator
+  // sending its own beacons.
+  Status MlmeSyncRequest(uint8_t aChannel);
+  // The beacon the device tracks (valid while synchronised).
+  bool IsBeaconSynchronised() const { return mTracker.IsSynchronised(); }
+  const SuperframeSync& TrackedSync() const { return mTracker.Sync(); }
+  const BeaconTracker& Tracker() const { return mTracker; }
+  const BeaconTransmitter& BeaconSchedule() const { return mBeaconTx; }
+  const SlottedCsmaCounters& SlottedCounters() const { return mSlotted.Counters(); }
+  // Beacon content hooks of a beacon-enabled coordinator (GtsManager, the
+  // BSN schedule): superframe/GTS fields and payload octets ahead of
+  // macBeaconPayload; and the network time stamped into each beacon.
+  void SetBeaconContent(BeaconContent* aContent) { mBeaconContent = aContent; }
+  void SetBeaconTimeSource(const NetworkTimeSource* aSource);
+  void SetScheduleClient(MacScheduleClient* aClient) { mScheduleClient = aClient; }
   // MLME-SCAN: ED, active or orphan scan over the channels of aChannelMask
   // (bit k = channel k), aScanDuration 0..14 (ED/active: aBaseSuperframeDuration
   // * (2^n + 1) symbols per channel; orphan: macResponseWaitTime).
@@ -127,6 +189,22 @@ class Mac final : public phy::RadioObserver {
     int8_t transaction;  // Indirect queue slot for kIndirect
     MacAddress dst;
   };
+
+  // mac_beacon_mode.cpp
+  bool BeaconEnabled() const;
+  SuperframeSync CurrentSync() const;
+  void StartSlotted();
+  void FailSlottedLater(Status aStatus);
+  bool RadioOwnedElsewhere() const { return mBeaconTx.IsTransmitting() || mSlotted.OwnsRadio(); }
+  void ArmBeaconWindow();
+  void HandleBeaconWindowTimer();
+  void HandleBeaconTxDone();
+  // BeaconTrackerObserver, SlottedCsmaObserver, BeaconContent.
+  void HandleBeaconNotify(const TrackedBeacon& aBeacon) override;
+  void HandleSyncLoss(Status aReason) override;
+  void HandleSlottedTxDone(Status aStatus, TimeUs aSfdTime) override;
+  void UpdateBeacon(BeaconFields& aFields) override;
+  Error WriteBeaconPayload(MutableByteView aOut, uint8_t& aLength) override;
 
   // mac.cpp
   void ResetState();
@@ -244,6 +322,17 @@ class Mac final : public phy::RadioObserver {
   PanId mScanSavedPanId = 0xffff;
   uint8_t mScanSavedChannel = 0;
   Timer mScanTimer;
+
+  // Beacon-enabled PAN (mac_beacon_mode.cpp).
+  BeaconTransmitter mBeaconTx;
+  BeaconTracker mTracker;
+  SlottedCsmaTransmitter mSlotted;
+  BeaconContent* mBeaconContent = nullptr;
+  MacScheduleClient* mScheduleClient = nullptr;
+  bool mWaitingForBeacon = false;  // mCurrent waits for the first beacon
+  Status mSlottedFailure = Status::kSuccess;  // confirmed from the backoff timer, not inside the request
+  bool mInBeaconWindow = false;
+  Timer mBeaconWindowTimer;
 };
 
 }  // namespace bsn::mac

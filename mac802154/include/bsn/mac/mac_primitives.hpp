@@ -109,6 +109,26 @@ class MacUpper {
   // Coordinator: a device lost its coordinator; answer with Mac::MlmeOrphanResponse.
   virtual void HandleMlmeOrphanIndication(ExtendedAddress aOrphan) { (void)aOrphan; }
   virtual void HandleMlmePollConfirm(Status aStatus) { (void)aStatus; }
+  // MLME-SYNC-LOSS.indication (7.1.15.2): BEACON_LOSS after aMaxLostBeacons
+  // missed beacons of the tracked coordinator; frames waiting for the CAP
+  // were confirmed CHANNEL_ACCESS_FAILURE. Call Mac::MlmeSyncRequest again
+  // to search for the beacon.
+  virtual void HandleMlmeSyncLossIndication(Status aReason) { (void)aReason; }
+};
+
+// MLME-START.request (7.1.14.1) of a PAN coordinator. beaconOrder 15 (the
+// default): a nonbeacon PAN. 0 <= superframeOrder <= beaconOrder <= 14: a
+// beacon every aBaseSuperframeDuration * 2^BO symbols, the first one's SHR
+// at startTime (0 or a past time: as soon as the radio can), its active
+// portion aBaseSuperframeDuration * 2^SO symbols (7.5.1.1).
+struct MlmeStartParams {
+  PanId panId = 0xffff;
+  uint8_t channel = 11;
+  bool panCoordinator = true;
+  uint8_t beaconOrder = 15;
+  uint8_t superframeOrder = 15;
+  bool battLifeExt = false;
+  TimeUs startTime = 0;
 };
 
 // MAC counters (frames, not octets).
@@ -135,6 +155,11 @@ struct MacCounters {
   uint32_t rxSecurityFailures = 0;
   uint32_t rxReplays = 0;
   uint32_t txSecurityFailures = 0;
+  // Beacon-enabled PAN: beacons this coordinator sent; beacons of the
+  // tracked coordinator received; synchronisation losses.
+  uint32_t txBeacons = 0;
+  uint32_t rxTrackedBeacons = 0;
+  uint32_t syncLosses = 0;
 };
 
 // Optional hook for tests and tools: the CSMA-CA and retry steps as they happen.

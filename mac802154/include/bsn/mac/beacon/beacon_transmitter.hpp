@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "bsn/mac/beacon.hpp"
+#include "bsn/mac/beacon/slotted_csma_ca.hpp"
 #include "bsn/mac/beacon/superframe_timing.hpp"
 #include "bsn/mac/mac_address.hpp"
 #include "bsn/mac/mac_constants.hpp"
@@ -73,6 +74,10 @@ class BeaconTransmitter {
   [[nodiscard]] Error Start(const BeaconStartParams& aParams);
   void Stop();
   bool IsRunning() const { return mTimer.IsRunning() || mInFlight; }
+  // A beacon is on the air now (the radio is not free for anyone else).
+  bool IsTransmitting() const { return mInFlight; }
+  // macBSN of the next beacon (the owner's MLME-START passes macBSN on).
+  void SetNextBsn(uint8_t aBsn) { mBsn = aBsn; }
 
   // macBeaconPayload. kInvalidArgs: longer than aMaxBeaconPayloadLength
   // (minus the timestamp when one is carried). Takes effect at the next beacon.
@@ -86,6 +91,10 @@ class BeaconTransmitter {
   const SuperframeTiming& Timing() const { return mTiming; }
   TimeUs NextBeaconTime() const { return mNextBeacon; }
   uint8_t LastBsn() const { return static_cast<uint8_t>(mBsn - 1); }
+  // The coordinator's own place in its schedule, for its CAP transmissions
+  // (slotted CSMA-CA on the coordinator side): valid once a beacon went out;
+  // skipped beacons keep the schedule, so later superframes extrapolate.
+  SuperframeSync CurrentSync() const;
   const BeaconTransmitterCounters& Counters() const { return mCounters; }
 
   // Forwarded by the radio's owner; true when it was the beacon's.
@@ -106,6 +115,10 @@ class BeaconTransmitter {
   uint8_t mPayloadLength = 0;
   uint8_t mBsn;
   TimeUs mNextBeacon = 0;
+  TimeUs mLastBeaconShr = 0;
+  uint8_t mLastBeaconLength = 0;  // 0: no beacon sent since Start
+  uint8_t mLastFinalCapSlot = 15;
+  uint8_t mBuiltFinalCapSlot = 15;
   bool mInFlight = false;
   BeaconTransmitterCounters mCounters;
 };

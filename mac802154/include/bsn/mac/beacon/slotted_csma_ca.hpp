@@ -103,6 +103,11 @@ class SlottedCsmaTransmitter {
   // or a transaction longer than the whole CAP.
   [[nodiscard]] Error Send(const SuperframeSync& aSync, const uint8_t* aPsdu, uint8_t aLength, bool aAckRequest);
   bool IsBusy() const { return mActive; }
+  // Between the first CCA and the end of the frame the radio is this
+  // transmitter's (its owner sends nothing else then).
+  bool OwnsRadio() const { return mStep == Step::kCca || mStep == Step::kTransmit; }
+  // Abandons the frame without a callback (reset, beacon tracking lost).
+  void Cancel();
   // New beacon information (tracking); applies to later boundaries.
   void UpdateSync(const SuperframeSync& aSync) { mSync = aSync; }
 
