@@ -5,7 +5,8 @@
 # bench_ns3_star (bench/ns3, configured where ns-3 is found) and bsn.
 # Usage: tools/bench-ns3.sh [BUILD_DIR] (default build/release)
 # Wall times: ours is RunStar (setup, run, summary); ns-3's is setup, Run and
-# Destroy, and its Run alone is shown too.
+# Destroy, and its Run alone is shown too; each the best of REPEATS runs
+# (default 3).
 # Points: 1, 8, 24 nodes at 10 and 100 Hz, 20-octet payload, 5 m, seed 1;
 # duration 10 s at 10 Hz, 2 s at 100 Hz (DURATION_10, DURATION_100 override).
 set -eu
@@ -31,10 +32,18 @@ rows=""
 for rate in 10 100; do
   if [ "$rate" = 10 ]; then duration=${DURATION_10:-10}; else duration=${DURATION_100:-2}; fi
   for nodes in 1 8 24; do
-    ours=$("$bsn" sim star --json --seed $seed --set nodes=$nodes --set rate=$rate --set payload=$payload \
-      --set distance=$distance --set duration=$duration $security)
-    theirs=$("$ns3" $nodes $rate $payload $distance $duration $seed)
-    rows="$rows$nodes $rate $duration|$ours|$theirs
+    # Best of REPEATS (default 3) runs of each, interleaved so both see the
+    # same machine load; the runs are deterministic, only the wall differs.
+    ours_all=""
+    theirs_all=""
+    for repeat in $(seq "${REPEATS:-3}"); do
+      ours=$("$bsn" sim star --json --seed $seed --set nodes=$nodes --set rate=$rate --set payload=$payload \
+        --set distance=$distance --set duration=$duration $security)
+      theirs=$("$ns3" $nodes $rate $payload $distance $duration $seed)
+      ours_all="$ours_all$(printf '%s' "$ours" | tr -d '\n')~"
+      theirs_all="$theirs_all$(printf '%s' "$theirs" | tr -d '\n')~"
+    done
+    rows="$rows$nodes $rate $duration|$ours_all|$theirs_all
 "
   done
 done
@@ -45,7 +54,11 @@ print("|------:|--------:|------:|-------------:|--------------:|-----------:|--
 for line in sys.stdin:
     head, ours, theirs = line.rstrip("\n").split("|")
     nodes, rate, duration = head.split()
-    o = json.loads(ours)["network"]; t = json.loads(theirs)
+    runs = [json.loads(r)["network"] for r in ours.split("~") if r]
+    o = min(runs, key=lambda r: r["wall_seconds"])
+    runs = [json.loads(r) for r in theirs.split("~") if r]
+    t = dict(min(runs, key=lambda r: r["wall_seconds"]))
+    t["run_seconds"] = min(r["run_seconds"] for r in runs)
     n = int(nodes); d = float(duration)
     our_speed = n * d / o["wall_seconds"]; their_speed = n * d / t["wall_seconds"]
     their_run_speed = n * d / t["run_seconds"]

@@ -1,7 +1,8 @@
-// CRC-16 routines. The FCS uses a 16-entry (nibble) table: 32 bytes of
-// flash instead of a byte table's 512 on the MC13224, and a quarter of the
-// bitwise loop's steps, which the simulator feels (every receiver checks
-// the FCS of every frame it hears).
+// CRC-16 routines. On the ARM target the FCS uses a 16-entry (nibble)
+// table: 32 bytes of flash instead of a byte table's 512 on the MC13224, and
+// a quarter of the bitwise loop's steps. Hosts (the simulator, where every
+// receiver checks the FCS of every frame it hears) use the byte table: half
+// the nibble loop's steps again. Both give the same CRC.
 #include "bsn/stack/crc16.hpp"
 
 #include <array>
@@ -13,12 +14,13 @@ namespace {
 // Reflected form of the ITU-T generator 0x1021.
 constexpr uint16_t kItuReflected = 0x8408u;
 
-// kNibble[i]: the register after shifting the 4 bits of i through it.
-constexpr std::array<uint16_t, 16> MakeNibbleTable() {
-  std::array<uint16_t, 16> table{};
-  for (uint16_t i = 0; i < 16; ++i) {
+// Table[i]: the register after shifting the kBits low bits of i through it.
+template <int kBits>
+constexpr std::array<uint16_t, (1u << kBits)> MakeTable() {
+  std::array<uint16_t, (1u << kBits)> table{};
+  for (uint16_t i = 0; i < (1u << kBits); ++i) {
     uint16_t crc = i;
-    for (int bit = 0; bit < 4; ++bit) {
+    for (int bit = 0; bit < kBits; ++bit) {
       crc = (crc & 1u) ? static_cast<uint16_t>((crc >> 1) ^ kItuReflected) : static_cast<uint16_t>(crc >> 1);
     }
     table[i] = crc;
@@ -26,7 +28,9 @@ constexpr std::array<uint16_t, 16> MakeNibbleTable() {
   return table;
 }
 
-constexpr std::array<uint16_t, 16> kNibble = MakeNibbleTable();
+#if defined(__arm__) || defined(__thumb__)
+
+constexpr std::array<uint16_t, 16> kNibble = MakeTable<4>();
 
 }  // namespace
 
@@ -39,6 +43,22 @@ uint16_t Crc16Itu(const uint8_t* aData, size_t aLength, uint16_t aCrc) {
   }
   return crc;
 }
+
+#else
+
+constexpr std::array<uint16_t, 256> kByte = MakeTable<8>();
+
+}  // namespace
+
+uint16_t Crc16Itu(const uint8_t* aData, size_t aLength, uint16_t aCrc) {
+  uint16_t crc = aCrc;
+  for (size_t i = 0; i < aLength; ++i) {
+    crc = static_cast<uint16_t>((crc >> 8) ^ kByte[(crc ^ aData[i]) & 0xFFu]);
+  }
+  return crc;
+}
+
+#endif
 
 uint16_t Crc16CcittFalse(const uint8_t* aData, size_t aLength, uint16_t aCrc) {
   uint16_t crc = aCrc;

@@ -404,17 +404,32 @@ TEST_F(MediumTest, DestroyingRadiosAndSourcesMidAirIsSafe) {
 
 // Measured PER over many frames at a fixed SINR against the analytical PER:
 // within 4.5 standard deviations of a binomial with that probability.
+// One link at a fixed SINR over a -100 dBm noise floor, receiver on.
+struct FixedSinrLink {
+  FixedSinrLink(double aSinrDb, uint64_t aSeed, const SimRadioConfig& aConfig)
+      : scheduler(aSeed), medium(scheduler, aSeed), tx(medium, {0, 0, 0}, aConfig), rx(medium, {1, 0, 0}, aConfig),
+        recorder(scheduler) {
+    rx.SetObserver(&recorder);
+    EXPECT_EQ(rx.Receive(), Error::kNone);
+    medium.SetLinkPathLoss(tx.NodeId(), rx.NodeId(), 100.0 - aSinrDb);  // rx power = -100 + SINR dBm
+  }
+  static SimRadioConfig Config() {
+    SimRadioConfig config;
+    config.noiseFloorDbm = -100.0;
+    return config;
+  }
+  VirtualScheduler scheduler;
+  Medium medium;
+  SimRadio tx;
+  SimRadio rx;
+  Recorder recorder;
+};
+
 void ExpectMeasuredPerMatches(double aSinrDb, size_t aPayload, int aFrames, uint64_t aSeed) {
-  VirtualScheduler scheduler(aSeed);
-  Medium medium(scheduler, aSeed);
-  SimRadioConfig config;
-  config.noiseFloorDbm = -100.0;
-  SimRadio tx(medium, {0, 0, 0}, config);
-  SimRadio rx(medium, {1, 0, 0}, config);
-  Recorder recorder(scheduler);
-  rx.SetObserver(&recorder);
-  ASSERT_EQ(rx.Receive(), Error::kNone);
-  medium.SetLinkPathLoss(tx.NodeId(), rx.NodeId(), 100.0 - aSinrDb);  // rx power = -100 + SINR dBm
+  FixedSinrLink link(aSinrDb, aSeed, FixedSinrLink::Config());
+  VirtualScheduler& scheduler = link.scheduler;
+  SimRadio& tx = link.tx;
+  Recorder& recorder = link.recorder;
   for (int i = 0; i < aFrames; ++i) {
     const std::vector<uint8_t> psdu = MakeFrame(static_cast<uint8_t>(i), aPayload);
     ASSERT_EQ(tx.Transmit(psdu.data(), static_cast<uint8_t>(psdu.size())), Error::kNone);
@@ -428,6 +443,54 @@ void ExpectMeasuredPerMatches(double aSinrDb, size_t aPayload, int aFrames, uint
   const double sigma = std::sqrt(expected * (1.0 - expected) / aFrames);
   EXPECT_NEAR(measured, expected, 4.5 * sigma) << "SINR " << aSinrDb << " dB, PSDU " << aPayload + 11;
   EXPECT_GT(sigma, 0.0);
+}
+
+// Dense errors (BER >= 0.02 takes the 32-bits-at-a-time sampler): the bits
+// flipped in the delivered PSDUs are the trace's bitErrors, their rate is the
+// Annex E BER within a binomial 4.5 sigma, and the last, partial 32-bit block
+// of the PSDU is hit at the same rate as the rest.
+void ExpectBitErrorRateMatches(double aSinrDb, size_t aPayload, int aFrames, uint64_t aSeed) {
+  SimRadioConfig config = FixedSinrLink::Config();
+  config.minShrSinrDb = -30.0;  // lock on anyway, to sample the errors
+  config.sensitivityDbm = -130.0;
+  FixedSinrLink link(aSinrDb, aSeed, config);
+  OutcomeLog log;
+  link.medium.AddObserver(&log);
+  VirtualScheduler& scheduler = link.scheduler;
+  SimRadio& tx = link.tx;
+  Recorder& recorder = link.recorder;
+  uint64_t flipped = 0;
+  uint64_t flippedLastOctet = 0;
+  for (int i = 0; i < aFrames; ++i) {
+    const std::vector<uint8_t> psdu = MakeFrame(static_cast<uint8_t>(i), aPayload);
+    ASSERT_EQ(tx.Transmit(psdu.data(), static_cast<uint8_t>(psdu.size())), Error::kNone);
+    scheduler.RunAll();
+    ASSERT_EQ(recorder.frames.size(), static_cast<size_t>(i + 1));
+    const std::vector<uint8_t>& got = recorder.frames.back().psdu;
+    ASSERT_EQ(got.size(), psdu.size());
+    uint64_t frameFlips = 0;
+    for (size_t octet = 0; octet < psdu.size(); ++octet) {
+      frameFlips += static_cast<uint64_t>(__builtin_popcount(got[octet] ^ psdu[octet]));
+    }
+    flippedLastOctet += static_cast<uint64_t>(__builtin_popcount(got.back() ^ psdu.back()));
+    ASSERT_FALSE(log.outcomes.empty());
+    EXPECT_EQ(log.outcomes.back().bitErrors, frameFlips);
+    flipped += frameFlips;
+  }
+  const double ber = OqpskBitErrorRateDb(aSinrDb);
+  ASSERT_GE(ber, 0.02);
+  const double bits = 8.0 * static_cast<double>(aPayload + 11) * aFrames;
+  const double sigma = std::sqrt(ber * (1.0 - ber) / bits);
+  EXPECT_NEAR(static_cast<double>(flipped) / bits, ber, 4.5 * sigma) << "SINR " << aSinrDb << " dB";
+  const double lastBits = 8.0 * aFrames;
+  const double lastSigma = std::sqrt(ber * (1.0 - ber) / lastBits);
+  EXPECT_NEAR(static_cast<double>(flippedLastOctet) / lastBits, ber, 4.5 * lastSigma);
+}
+
+TEST(MediumPerTest, DenseBitErrorsMatchTheBer) {
+  ExpectBitErrorRateMatches(-5.0, 20, 1500, 21);   // BER ~ 0.05, 31-octet PSDU (not a multiple of 4)
+  ExpectBitErrorRateMatches(-9.0, 57, 600, 22);    // BER ~ 0.2
+  ExpectBitErrorRateMatches(-25.0, 10, 800, 23);   // BER clamped at 0.5
 }
 
 TEST(MediumPerTest, MeasuredPerMatchesAnalyticalAtMidSinr) {

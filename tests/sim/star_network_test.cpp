@@ -34,8 +34,13 @@ TEST(StarNetworkTest, LightLoadAtFiveMetresDeliversEverything) {
   // RSSI = 0 dBm - (46.68 + 30 log10 5) = -67.6 dBm.
   for (const NodeSummary& node : summary.nodes) EXPECT_NEAR(node.rssiDbm, -67.6, 1.0) << node.label;
   // Airtime: 80 frames/s x (41 + 6) octets x 32 us + 80 ACKs x (5 + 6) x 32 us = 14.8 %
-  // (a 31-octet PSDU in clear, + 10 octets of ENC-MIC-32).
-  EXPECT_NEAR(summary.network.channelUtilisation, 0.1485, 0.01);
+  // (a 31-octet PSDU in clear, + 10 octets of ENC-MIC-32) when every frame
+  // goes once; retransmissions after a collision add their airtime (seeds
+  // differ: 800-890 frames on air in 5 s), so scale by the frames on air.
+  EXPECT_GE(summary.network.airFrames, 800u);
+  EXPECT_GE(summary.network.channelUtilisation, 0.1485 - 0.002);
+  EXPECT_NEAR(summary.network.channelUtilisation, 0.1485 * static_cast<double>(summary.network.airFrames) / 800.0,
+              0.01);
 }
 
 TEST(StarNetworkTest, HeavyLoadLosesFramesToContention) {

@@ -16,7 +16,7 @@ double OqpskBitErrorRate(double aSinrLinear) {
   // The largest term is exp(-10 SINR); above SINR 75 (18.8 dB) it and every
   // other term underflow to exactly 0, so the sum is 0: skip the 15 exp
   // calls (most receptions in a simulation are far above this).
-  if (aSinrLinear >= 75.0) return 0.0;
+  if (aSinrLinear >= kOqpskErrorFreeSinr) return 0.0;
   // 802.15.4-2006 E.4.1.8: the sum alternates; its terms are at most
   // 12870 in size, so double keeps ~12 significant digits of the result.
   double sum = 0.0;

@@ -25,7 +25,38 @@ constexpr uint64_t kFrameErrorStream = 0xfe12u;
 int8_t ClampDbmToInt8(double aDbm) {
   if (!(aDbm > -128.0)) return -128;
   if (aDbm > 127.0) return 127;
-  return static_cast<int8_t>(std::lround(aDbm));
+  // std::lround without the libm call: half away from zero, exact here.
+  const int whole = static_cast<int>(aDbm);
+  const double rest = aDbm - whole;
+  return static_cast<int8_t>(rest >= 0.5 ? whole + 1 : (rest <= -0.5 ? whole - 1 : whole));
+}
+
+// From this BER up, BernoulliMask32 costs less than geometric gaps (about
+// 120 instructions per error against about 70 per 32 bits).
+constexpr double kSlicedBerThreshold = 0.02;
+
+// 32 independent Bernoulli(aProbability) bits. Each lane compares a uniform
+// U, read one binary digit per random word, with the binary digits of
+// aProbability: the first digit where they differ decides U < p. Lanes are
+// decided in about 7 words on average; digits are exact (doubling a double
+// in [0, 1) and dropping the integer part lose nothing), so the result is
+// exactly Bernoulli(aProbability) per bit.
+uint32_t BernoulliMask32(Rng& aRng, double aProbability) {
+  uint32_t result = 0;
+  uint32_t undecided = ~0u;
+  double rest = aProbability;
+  for (int digit = 0; digit < 60 && undecided != 0 && rest > 0.0; ++digit) {
+    rest *= 2.0;
+    const uint32_t random = aRng.NextUint32();
+    if (rest >= 1.0) {
+      rest -= 1.0;
+      result |= undecided & ~random;  // U's digit 0 < p's digit 1: U < p
+      undecided &= random;
+    } else {
+      undecided &= ~random;  // U's digit 1 > p's digit 0: U > p
+    }
+  }
+  return result;  // lanes still undecided have U >= p (p's digits ran out)
 }
 
 // Index of the first PSDU bit whose 4 µs slot starts at or after aTime.
@@ -219,6 +250,15 @@ double Medium::PathLossDb(uint32_t aNodeA, uint32_t aNodeB, uint8_t aChannel) co
 }
 
 double Medium::LossDbCached(uint32_t aTx, uint32_t aRx, uint8_t aChannel) const {
+  // Fast path (small enough to inline): no overrides and a cached entry.
+  if (mOverrides.empty() && mLossCacheStride == mNodes.size()) {
+    const LossEntry& entry = mLossCache[aTx * mLossCacheStride + aRx];
+    if (entry.channel == aChannel) return entry.lossDb;
+  }
+  return LossDbSlow(aTx, aRx, aChannel);
+}
+
+double Medium::LossDbSlow(uint32_t aTx, uint32_t aRx, uint8_t aChannel) const {
   if (!mOverrides.empty()) {
     const uint64_t key = LinkKey(aTx, aRx);
     for (const Override& entry : mOverrides) {
@@ -336,19 +376,23 @@ void Medium::RefreshPowers() {
 }
 
 void Medium::CloseChunks(TimeUs aNow) {
-  for (NodeSlot& slot : mNodes) {
-    if (!slot.used || slot.radio == nullptr) continue;
-    const double noiseMw = slot.radio->NoiseFloorMw();
-    if (slot.measuring && aNow > slot.lastChange) {
-      slot.energyIntegral += (slot.totalMw + noiseMw) * static_cast<double>(aNow - slot.lastChange);
-      slot.lastChange = aNow;
-    }
-    Reception& rx = slot.rx;
-    if (!rx.active || aNow <= rx.chunkStart) continue;
-    const double sinr = rx.signalMw / (noiseMw + rx.interferenceMw);
-    ApplyBitErrors(rx, rx.chunkStart, aNow, sinr);
-    rx.chunkStart = aNow;
+  for (NodeSlot& slot : mNodes) CloseChunk(slot, aNow);
+}
+
+void Medium::CloseChunk(NodeSlot& aSlot, TimeUs aNow) {
+  if (!aSlot.used || aSlot.radio == nullptr) return;
+  const double noiseMw = aSlot.radio->NoiseFloorMw();
+  if (aSlot.measuring && aNow > aSlot.lastChange) {
+    aSlot.energyIntegral += (aSlot.totalMw + noiseMw) * static_cast<double>(aNow - aSlot.lastChange);
+    aSlot.lastChange = aNow;
   }
+  Reception& rx = aSlot.rx;
+  if (!rx.active || aNow <= rx.chunkStart) return;
+  const double sinr = rx.signalMw / (noiseMw + rx.interferenceMw);
+  // Most chunks are clean: no new minimum and a BER of exactly 0
+  // (OqpskBitErrorRate), so ApplyBitErrors would change nothing.
+  if (!(sinr >= kOqpskErrorFreeSinr && sinr >= rx.minSinr)) ApplyBitErrors(rx, rx.chunkStart, aNow, sinr);
+  rx.chunkStart = aNow;
 }
 
 void Medium::ApplyBitErrors(Reception& aRx, TimeUs aFrom, TimeUs aTo, double aSinr) {
@@ -362,6 +406,21 @@ void Medium::ApplyBitErrors(Reception& aRx, TimeUs aFrom, TimeUs aTo, double aSi
   }
   const double ber = mMemo->ber(aSinr);
   if (ber <= 0.0) return;
+  if (ber >= kSlicedBerThreshold) {
+    // Under a strong interferer (SINR below about -5 dB) errors are dense:
+    // draw 32 bits at a time.
+    for (int32_t block = first; block < last; block += 32) {
+      uint32_t errors = BernoulliMask32(mErrorRng, ber);
+      if (last - block < 32) errors &= (1u << (last - block)) - 1u;
+      while (errors != 0) {
+        const int32_t bit = block + __builtin_ctz(errors);
+        errors &= errors - 1u;
+        aRx.psdu[bit / 8] ^= static_cast<uint8_t>(1u << (bit % 8));  // LSB first (6.3)
+        ++aRx.bitErrors;
+      }
+    }
+    return;
+  }
   // Independent errors with probability ber: jump from error to error with
   // geometric gaps (exact, and cheap when ber is small).
   const double logKeep = mMemo->logKeep(ber);
@@ -608,7 +667,8 @@ void Medium::AbortReception(uint32_t aNode) {
   if (aNode >= mNodes.size()) return;
   Reception& rx = mNodes[aNode].rx;
   if (!rx.active) return;
-  CloseChunks(mScheduler.Now());
+  // Only this receiver's state changes: the others' chunks go on.
+  CloseChunk(mNodes[aNode], mScheduler.Now());
   rx.active = false;
   RxTrace trace{};
   trace.signalId = rx.signalId;
@@ -634,7 +694,8 @@ double Medium::EnergyMw(uint32_t aNode) const { return mNodes[aNode].totalMw; }
 void Medium::BeginEnergyMeasurement(uint32_t aNode) {
   NodeSlot& slot = mNodes[aNode];
   const TimeUs now = mScheduler.Now();
-  CloseChunks(now);
+  // Nothing on the air changes: no other receiver's chunk needs closing (a
+  // CCA in every backoff of a busy network would otherwise split them all).
   slot.measuring = true;
   slot.measureStart = now;
   slot.lastChange = now;

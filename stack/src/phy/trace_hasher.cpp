@@ -19,15 +19,15 @@ void TraceHasher::MixDouble(double aValue) {
     return;
   }
   // std::llround, inline (the libm call was a third of the hasher's cost):
-  // round half away from zero; x - trunc(x) is exact for every double.
+  // half away from zero. Below 2^52 the truncation and the remainder are exact.
   const double scaled = aValue * 1e6;
-  if (!(std::fabs(scaled) < 9.0e18)) {
+  if (!(std::fabs(scaled) < 4.0e15)) {
     MixInt(std::llround(scaled));
     return;
   }
-  double rounded = std::trunc(scaled);
-  if (std::fabs(scaled - rounded) >= 0.5) rounded += std::copysign(1.0, scaled);
-  MixInt(static_cast<int64_t>(rounded));
+  const int64_t whole = static_cast<int64_t>(scaled);
+  const double rest = scaled - static_cast<double>(whole);
+  MixInt(rest >= 0.5 ? whole + 1 : (rest <= -0.5 ? whole - 1 : whole));
 }
 
 void TraceHasher::HandleTxStart(const TxTrace& aTx) {

@@ -13,6 +13,9 @@ namespace bsn::phy {
 //   BER = (8/15) (1/16) sum_{k=2..16} (-1)^k C(16,k) exp(20 SINR (1/k - 1))
 // (802.15.4-2006 E.4.1.8, eq. E.2). Result is clamped to [0, 0.5].
 double OqpskBitErrorRate(double aSinrLinear);
+// From this linear SINR (18.75 dB) up, every term of the sum underflows and
+// the BER is exactly 0.
+constexpr double kOqpskErrorFreeSinr = 75.0;
 
 // Same, with the SINR in dB.
 double OqpskBitErrorRateDb(double aSinrDb);

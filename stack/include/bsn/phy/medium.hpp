@@ -181,11 +181,15 @@ class Medium {
   struct LossEntry;
   struct Memo;
 
+  // Brings every receiver (CloseChunk: one) up to aNow before its signal
+  // set changes: bit errors for the chunk just ended, energy integral.
   void CloseChunks(TimeUs aNow);
+  void CloseChunk(NodeSlot& aSlot, TimeUs aNow);
   void RefreshPowers();
   void AddSignalPowers(const Signal& aSignal);
   double SignalPowerAtMw(const Signal& aSignal, const NodeSlot& aSlot, uint32_t aNode) const;
   double LossDbCached(uint32_t aTx, uint32_t aRx, uint8_t aChannel) const;
+  double LossDbSlow(uint32_t aTx, uint32_t aRx, uint8_t aChannel) const;
   // Called right after AddSignalPowers(aSignal).
   void TryLock(uint32_t aNode, const Signal& aSignal);
   void ApplyBitErrors(Reception& aRx, TimeUs aFrom, TimeUs aTo, double aSinr);
