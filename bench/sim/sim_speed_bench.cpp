@@ -77,7 +77,7 @@ int PrintSimSpeedBench(const SimSpeedOptions& aOptions, bool aJson, std::ostream
   }
   aOut << "\nstar: frames sent/delivered at the MAC; body: samples taken by the nodes / decoded by the host SDK\n"
           "(the last ~200 ms batch per node is still in flight when a run ends and counts as not delivered).\n"
-          "ns-3 lr-wpan comparison: not run (libns3-dev is not installed).\n";
+          "ns-3 lr-wpan comparison: tools/bench-ns3.sh BUILD_DIR (optional libns3-dev, target bench_ns3_star).\n";
   return 0;
 }
 
