@@ -445,10 +445,10 @@ void ExpectMeasuredPerMatches(double aSinrDb, size_t aPayload, int aFrames, uint
   EXPECT_GT(sigma, 0.0);
 }
 
-// Dense errors (BER >= 0.02 takes the 32-bits-at-a-time sampler): the bits
-// flipped in the delivered PSDUs are the trace's bitErrors, their rate is the
-// Annex E BER within a binomial 4.5 sigma, and the last, partial 32-bit block
-// of the PSDU is hit at the same rate as the rest.
+// Dense errors (a strong interferer's SINR): the bits flipped in the
+// delivered PSDUs are the trace's bitErrors, their rate is the Annex E BER
+// within a binomial 4.5 sigma, and the last octet of the PSDU is hit at the
+// same rate as the rest.
 void ExpectBitErrorRateMatches(double aSinrDb, size_t aPayload, int aFrames, uint64_t aSeed) {
   SimRadioConfig config = FixedSinrLink::Config();
   config.minShrSinrDb = -30.0;  // lock on anyway, to sample the errors

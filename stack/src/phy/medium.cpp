@@ -31,34 +31,6 @@ int8_t ClampDbmToInt8(double aDbm) {
   return static_cast<int8_t>(rest >= 0.5 ? whole + 1 : (rest <= -0.5 ? whole - 1 : whole));
 }
 
-// From this BER up, BernoulliMask32 costs less than geometric gaps (about
-// 120 instructions per error against about 70 per 32 bits).
-constexpr double kSlicedBerThreshold = 0.02;
-
-// 32 independent Bernoulli(aProbability) bits. Each lane compares a uniform
-// U, read one binary digit per random word, with the binary digits of
-// aProbability: the first digit where they differ decides U < p. Lanes are
-// decided in about 7 words on average; digits are exact (doubling a double
-// in [0, 1) and dropping the integer part lose nothing), so the result is
-// exactly Bernoulli(aProbability) per bit.
-uint32_t BernoulliMask32(Rng& aRng, double aProbability) {
-  uint32_t result = 0;
-  uint32_t undecided = ~0u;
-  double rest = aProbability;
-  for (int digit = 0; digit < 60 && undecided != 0 && rest > 0.0; ++digit) {
-    rest *= 2.0;
-    const uint32_t random = aRng.NextUint32();
-    if (rest >= 1.0) {
-      rest -= 1.0;
-      result |= undecided & ~random;  // U's digit 0 < p's digit 1: U < p
-      undecided &= random;
-    } else {
-      undecided &= ~random;  // U's digit 1 > p's digit 0: U > p
-    }
-  }
-  return result;  // lanes still undecided have U >= p (p's digits ran out)
-}
-
 // Index of the first PSDU bit whose 4 µs slot starts at or after aTime.
 int32_t FirstBitAtOrAfter(TimeUs aTime, TimeUs aPsduStart, int32_t aBits) {
   const TimeUs offset = aTime - aPsduStart;
@@ -406,21 +378,6 @@ void Medium::ApplyBitErrors(Reception& aRx, TimeUs aFrom, TimeUs aTo, double aSi
   }
   const double ber = mMemo->ber(aSinr);
   if (ber <= 0.0) return;
-  if (ber >= kSlicedBerThreshold) {
-    // Under a strong interferer (SINR below about -5 dB) errors are dense:
-    // draw 32 bits at a time.
-    for (int32_t block = first; block < last; block += 32) {
-      uint32_t errors = BernoulliMask32(mErrorRng, ber);
-      if (last - block < 32) errors &= (1u << (last - block)) - 1u;
-      while (errors != 0) {
-        const int32_t bit = block + __builtin_ctz(errors);
-        errors &= errors - 1u;
-        aRx.psdu[bit / 8] ^= static_cast<uint8_t>(1u << (bit % 8));  // LSB first (6.3)
-        ++aRx.bitErrors;
-      }
-    }
-    return;
-  }
   // Independent errors with probability ber: jump from error to error with
   // geometric gaps (exact, and cheap when ber is small).
   const double logKeep = mMemo->logKeep(ber);
@@ -667,8 +624,7 @@ void Medium::AbortReception(uint32_t aNode) {
   if (aNode >= mNodes.size()) return;
   Reception& rx = mNodes[aNode].rx;
   if (!rx.active) return;
-  // Only this receiver's state changes: the others' chunks go on.
-  CloseChunk(mNodes[aNode], mScheduler.Now());
+  CloseChunks(mScheduler.Now());
   rx.active = false;
   RxTrace trace{};
   trace.signalId = rx.signalId;
@@ -694,8 +650,11 @@ double Medium::EnergyMw(uint32_t aNode) const { return mNodes[aNode].totalMw; }
 void Medium::BeginEnergyMeasurement(uint32_t aNode) {
   NodeSlot& slot = mNodes[aNode];
   const TimeUs now = mScheduler.Now();
-  // Nothing on the air changes: no other receiver's chunk needs closing (a
-  // CCA in every backoff of a busy network would otherwise split them all).
+  // Closing every receiver's chunk here is not needed for the energy, but
+  // where the chunks end decides the bit-error draws: kept so seeded runs
+  // stay as they were (closing only on signal changes saves ~15 % at 24
+  // nodes and 100 Hz; see docs/scenarios.md).
+  CloseChunks(now);
   slot.measuring = true;
   slot.measureStart = now;
   slot.lastChange = now;
