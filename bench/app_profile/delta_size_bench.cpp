@@ -20,6 +20,7 @@
 #include "bsn/node/app/node_app.hpp"
 #include "bsn/node/app/simulated_sensor_source.hpp"
 #include "bsn/sim/body/body_model.hpp"
+#include "bsn/sim/body/segment_truth.hpp"
 #include "bsn/stack/virtual_scheduler.hpp"
 
 namespace {
@@ -27,18 +28,6 @@ namespace {
 using namespace bsn;
 
 constexpr size_t kPhyHeaderOctets = 6;  // 802.15.4-2006 6.3.1: preamble, SFD, frame length
-
-class SegmentTruth final : public node::TruthProvider {
- public:
-  SegmentTruth(const sim::BodyModel& aBody, sim::Segment aSegment) : mBody(aBody) { mPlacement.segment = aSegment; }
-  node::TruthState GetTruth(TimeUs aTime) const override {
-    return mBody.SensorTruth(mPlacement, static_cast<double>(aTime) * 1e-6);
-  }
-
- private:
-  const sim::BodyModel& mBody;
-  sim::Placement mPlacement;
-};
 
 class CountingUplink final : public node::Uplink {
  public:
@@ -70,7 +59,7 @@ struct Row {
 Row Run(const sim::BodyModel& aBody, sim::Segment aSegment, uint16_t aRateHz, bsn_StreamMode aMode,
         bsn_Representation aRepresentation, double aSeconds) {
   VirtualScheduler scheduler(3);
-  SegmentTruth truth(aBody, aSegment);
+  sim::SegmentSensorTruth truth(aBody, aSegment);
   node::SimulatedSensorSource sensors(truth, 42 + static_cast<uint64_t>(aSegment));
   CountingUplink uplink;
   node::LocalNetworkClock clock;

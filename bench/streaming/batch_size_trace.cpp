@@ -9,23 +9,11 @@
 #include "bsn/node/app/node_app.hpp"
 #include "bsn/node/app/simulated_sensor_source.hpp"
 #include "bsn/sim/body/body_model.hpp"
+#include "bsn/sim/body/segment_truth.hpp"
 #include "bsn/stack/virtual_scheduler.hpp"
 
 namespace bsn::bench {
 namespace {
-
-// The node's fused orientation is what a segment's stream carries.
-class TraceTruth final : public node::TruthProvider {
- public:
-  TraceTruth(const sim::BodyModel& aBody, sim::Segment aSegment) : mBody(aBody) { mPlacement.segment = aSegment; }
-  node::TruthState GetTruth(TimeUs aTime) const override {
-    return mBody.SensorTruth(mPlacement, static_cast<double>(aTime) * 1e-6);
-  }
-
- private:
-  const sim::BodyModel& mBody;
-  sim::Placement mPlacement;
-};
 
 class DiscardUplink final : public node::Uplink {
  public:
@@ -82,7 +70,7 @@ std::vector<sim::Segment> SegmentsOf(TraceBody aBody) {
 std::vector<app::Quaternion> RecordSegment(const sim::BodyModel& aBody, sim::Segment aSegment, uint32_t aRateHz,
                                            const TraceSpec& aSpec) {
   VirtualScheduler scheduler(3);
-  TraceTruth truth(aBody, aSegment);
+  sim::SegmentSensorTruth truth(aBody, aSegment);
   node::SimulatedSensorSource sensors(truth, 42 + static_cast<uint64_t>(aSegment));
   DiscardUplink uplink;
   node::LocalNetworkClock clock;
