@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "bsn/app/smallest_three.hpp"
+
 namespace bsn {
 namespace app {
 
@@ -146,17 +148,9 @@ Error AppendRawSample(bsn_RawBatch& aBatch, const RawSample& aSample) {
 Error GetQuaternion(const bsn_OrientationBatch& aBatch, size_t aIndex, Quaternion& aQuaternion) {
   const int16_t* in = nullptr;
   BSN_RETURN_IF_ERROR(Locate(aBatch, bsn_Representation_REPRESENTATION_QUATERNION, aIndex, in));
-  const size_t dropped = (aBatch.dropped_components >> (aIndex * kDroppedComponentBits)) & 3u;
+  const uint32_t dropped = (aBatch.dropped_components >> (aIndex * kDroppedComponentBits)) & 3u;
   float q[4];
-  float sumOfSquares = 0.0f;
-  size_t next = 0;
-  for (size_t i = 0; i < 4; ++i) {
-    if (i != dropped) {
-      q[i] = static_cast<float>(in[next++]) / kQuaternionScaleF;
-      sumOfSquares += q[i] * q[i];
-    }
-  }
-  q[dropped] = sumOfSquares < 1.0f ? std::sqrt(1.0f - sumOfSquares) : 0.0f;
+  (void)RestoreSmallestThree(in, dropped, 1.0f / kQuaternionScaleF, q);  // past 1 the left-out component stays 0
   aQuaternion.w = q[0];
   aQuaternion.x = q[1];
   aQuaternion.y = q[2];

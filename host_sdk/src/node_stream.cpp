@@ -7,6 +7,7 @@
 
 #include "bsn/app/delta_batch.hpp"
 #include "bsn/app/samples.hpp"
+#include "bsn/app/smallest_three.hpp"
 
 namespace bsn::host::detail {
 
@@ -31,30 +32,16 @@ void MakeLost(RawSample& aSample) {
   aSample.magUt.fill(kNaN);
 }
 
-// Smallest-three form (bsn_profile.proto; app::GetQuaternion reads it in
-// float for the ARM side): three components scaled by kQuaternionScale, the
-// left-out one (the largest, sent positive) restored as sqrt(1 - the sum of
-// the squares of the others). Restored in double the result is already unit
-// to rounding, so only a sum pushed past 1 by rounding needs normalising.
+// Smallest-three form restored in double (app::RestoreSmallestThree): the
+// result is unit to rounding, so only a sum pushed past 1 needs normalising.
 Quaternion ReadSmallestThree(const bsn_OrientationBatch& aBatch, size_t aIndex) {
   constexpr double kInverseScale = 1.0 / app::kQuaternionScale;
   constexpr size_t kSent = 3;  // components per sample
-  const int16_t* in = &aBatch.samples[aIndex * kSent];
   const uint32_t dropped = (aBatch.dropped_components >> (aIndex * app::kDroppedComponentBits)) & 3u;
   double q[4];
-  double sumOfSquares = 0.0;
-  size_t next = 0;
-  for (uint32_t i = 0; i < 4; ++i) {
-    if (i != dropped) {
-      q[i] = in[next++] * kInverseScale;
-      sumOfSquares += q[i] * q[i];
-    }
-  }
-  if (sumOfSquares >= 1.0) {
-    q[dropped] = 0.0;
+  if (!app::RestoreSmallestThree(&aBatch.samples[aIndex * kSent], dropped, kInverseScale, q)) {
     return NormaliseQuaternion(Quaternion{q[0], q[1], q[2], q[3]});
   }
-  q[dropped] = std::sqrt(1.0 - sumOfSquares);
   return Quaternion{q[0], q[1], q[2], q[3]};
 }
 
