@@ -43,6 +43,7 @@ add_library(bsn_app_profile STATIC
   src/messages.cpp
   src/profile_ids.cpp
   src/samples.cpp
+  src/slot_batch_writer.cpp
   src/worst_case.cpp
   ${BSN_APP_GENERATED})
 target_include_directories(bsn_app_profile PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${BSN_APP_GENERATED_DIR}

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "bsn/app/delta_batch.hpp"
+#include "bsn/app/slot_batch_writer.hpp"
 #include "bsn/mac/beacon/superframe_timing.hpp"
 #include "bsn/node/app/local_network_clock.hpp"
 #include "bsn/node/app/node_app.hpp"
@@ -93,6 +94,20 @@ std::vector<app::Quaternion> RecordSegment(const sim::BodyModel& aBody, sim::Seg
     seen = app.GetNextSampleIndex();
     const Eigen::Quaternionf q = app.GetFilter().GetQuaternion().normalized();
     samples.push_back(app::Quaternion{q.w(), q.x(), q.y(), q.z()});
+app::SlotBatchWriter SteadyStreamWriter(const app::Quaternion& aSample) {
+  // In the middle of a stream: the previous batch (any samples) had the same
+  // flags and the coordinator counts the index, so neither is sent.
+  app::SlotBatchWriter writer;
+  app::DeltaBatchEncoder previous(1);
+  previous.Start(0, 0, 0);
+  previous.SetFlags(bsn_OrientationFlag_ORIENTATION_FLAG_CALIBRATED);
+  IgnoreError(previous.Append(aSample));
+  uint8_t wire[app::kMaxAppPayload];
+  size_t length = 0;
+  IgnoreError(writer.Write(previous.GetBatch(), MutableByteView(wire, sizeof(wire)), length));
+  return writer;
+}
+
   }
   return samples;
 }
@@ -112,8 +127,9 @@ void BatchSizeTrace::Fill(size_t aSegment, size_t aStart, uint32_t aCount) const
   if (aSegment == mCachedSegment && aStart == mCachedStart) return;
   mCachedSegment = aSegment;
   mCachedStart = aStart;
+  const app::SlotBatchWriter writer = SteadyStreamWriter(samples[aStart % samples.size()]);
   const std::vector<app::Quaternion>& samples = mSamples[aSegment];
-  // Slot form: no index, period or time (proto3 leaves zero fields out);
+  // A streaming node's batch, written by its stream's SlotBatchWriter:
   // the CALIBRATED flag set, as after the node's start-up calibration.
   app::DeltaBatchEncoder encoder(kMaxTraceBatch);
   encoder.Start(0, 0, 0);
@@ -122,7 +138,7 @@ void BatchSizeTrace::Fill(size_t aSegment, size_t aStart, uint32_t aCount) const
   bool refused = false;
   for (uint32_t n = 1; n <= kMaxTraceBatch; ++n) {
     refused = refused || encoder.Append(samples[(aStart + n - 1) % samples.size()]) != Error::kNone;
-    const size_t octets = encoder.GetEncodedSize();
+    const size_t octets = writer.Size(encoder.GetBatch());
     mCached[n] = refused || octets >= kTraceUnencodable ? kTraceUnencodable : static_cast<uint8_t>(octets);
   }
   (void)aCount;
@@ -203,7 +219,8 @@ int PrintBatchSizeBench(const BatchSizeBenchOptions& aOptions, bool aJson, std::
                   "Slot-form OrientationDeltaBatch sizes on a simulated body (issue 9)\n"
                   "# node application (sensor models + fusion) per segment, %.0f s after 5 s settling; batches of\n"
                   "# ceil(rate x BI) consecutive fused samples (what one beacon interval closes at most), encoded by\n"
-                  "# app::DeltaBatchEncoder without index, period and time (flags CALIBRATED); octets = MSDU.\n\n"
+                  "# app::DeltaBatchEncoder, written by app::SlotBatchWriter as a steady stream's batch (flags CALIBRATED,\n"
+                  "# unchanged: no index, period, time, flags, dropped-component field); octets = MSDU.\n\n"
                   "| body | motion | rate Hz | BO | samples | batches | mean | p50 | p90 | p99 | max | mean/sample | > p90 | split |\n"
                   "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
                   aOptions.seconds);

@@ -1,11 +1,12 @@
 // bench/streaming: measured sizes of the slot-form OrientationDeltaBatch
 // (issue 9, `bsn bench batch-sizes`). The node application (sensor models,
 // fusion) runs on sim's body model; its fused quaternion at every sample is
-// recorded per segment, and batches of those samples are encoded with the
-// app profile's DeltaBatchEncoder in slot form (index, period and time left
-// out: docs/streaming.md, "Slot batches"), exactly what BsnStreamDevice's
-// source writes. The capacity bench takes each node's batch sizes from such
-// a trace (segment and phase offset per node) instead of a size model.
+// recorded per segment, and batches of those samples are delta-coded with
+// the app profile's DeltaBatchEncoder and sized in slot form by
+// app::SlotBatchWriter as a steady stream's batches (docs/streaming.md,
+// "Slot batches"), exactly what a node sends in its slot. The capacity
+// bench takes each node's batch sizes from such a trace (segment and phase
+// offset per node) instead of a size model.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "bsn/app/samples.hpp"
+#include "bsn/app/slot_batch_writer.hpp"
 #include "bsn/sim/body/motion_script.hpp"
 
 namespace bsn::bench {
@@ -65,6 +67,10 @@ class BatchSizeTrace {
   mutable size_t mCachedStart = SIZE_MAX;
   mutable uint8_t mCached[kMaxTraceBatch + 1] = {};
 };
+
+// A stream's slot-form writer past its first batch, whose previous batch
+// had the trace's flags (CALIBRATED): what sizes a steady stream's batches.
+app::SlotBatchWriter SteadyStreamWriter(const app::Quaternion& aSample);
 
 // Traces built on first use, one per rate.
 class BatchSizeTraceSet {

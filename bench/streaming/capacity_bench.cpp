@@ -87,13 +87,16 @@ uint32_t SamplesThatFit(const BatchSizeModel& aSize, uint32_t aNode, uint32_t aF
 }
 
 // MSDU of a batch: first index (4 octets), count, node; the rest filler to
-// the size model (the capacity depends on the size, not on the values).
+// the size model (the capacity depends on the size, not on the values). A
+// batch shorter than those 6 octets (a 1-sample remainder of the overflow
+// rule can be 5) goes out as 6: at most one octet's airtime too much.
+constexpr size_t kBenchBatchTagOctets = 6;
 uint8_t WriteBatchMsdu(const BatchSizeModel& aSize, uint32_t aNode, uint32_t aFirst, uint32_t aCount, uint8_t aPad,
                        uint8_t* aOut, size_t aRoom) {
   const uint8_t octets = NodeBatchOctets(aSize, aNode, aFirst, aCount);
   if (octets == kTraceUnencodable) return 0;
-  const size_t length = static_cast<size_t>(octets) + aPad;
-  if (length > aRoom || length < 6) return 0;
+  const size_t length = std::max<size_t>(octets, kBenchBatchTagOctets) + aPad;
+  if (length > aRoom) return 0;
   std::memset(aOut, 0, length);
   std::memcpy(aOut, &aFirst, 4);
   aOut[4] = static_cast<uint8_t>(aCount);
@@ -284,9 +287,12 @@ BsnStreamRequest BsnRequestFor(const CapacityRun& aRun) {
     // rest in the first sample).
     const uint32_t n = SamplesPerInterval(aRun.rateHz, aRun.beaconOrder);
     const uint32_t typical = AdmissionOctets(*aRun.size.trace, n, aRun.size.admitQuantile);
-    request.headerOctets = 6;
-    request.sampleOctets = static_cast<uint8_t>(n > 1 && typical > 12 ? (typical - 12) / (n - 1) : 0);
-    request.firstSampleOctets = static_cast<uint8_t>(typical - 6 - (n - 1) * request.sampleOctets);
+    // Header: the values' tag and length, all a steady stream's slot form
+    // has besides the values (bsn/app/slot_batch_writer.hpp).
+    request.headerOctets = static_cast<uint8_t>(std::min<uint32_t>(typical, 2));
+    const uint32_t values = typical - request.headerOctets;
+    request.sampleOctets = static_cast<uint8_t>(values / n);
+    request.firstSampleOctets = static_cast<uint8_t>(values - (n - 1) * request.sampleOctets);
   }
   return request;
 }
@@ -712,11 +718,12 @@ BatchSizeModel DeltaBatchTypicalFullHeader() {
 
 BatchSizeModel DeltaBatchTypical() {
   // Index (tag + 5), period (tag + 3: <= 1 s) and time (tag + 5) at their
-  // longest: what CalculateDeltaBatchMaxSize counts and the slot form omits.
-  constexpr uint8_t kOmitted = 16;
+  // longest, and the dropped component (tag + 1, in the values' field number
+  // instead): what CalculateDeltaBatchMaxSize counts and the slot form omits.
+  constexpr uint8_t kOmitted = 18;
   BatchSizeModel model = DeltaBatchTypicalFullHeader();
   model.omittedHeaderOctets = kOmitted;
-  model.headerOctets = static_cast<uint8_t>(model.headerOctets - kOmitted);  // 6
+  model.headerOctets = static_cast<uint8_t>(model.headerOctets - kOmitted);  // 4: a flag change, values tag and length
   model.name = "slot-form delta batch typical, 1 batch in 30 at the worst case";
   return model;
 }

@@ -29,8 +29,9 @@ struct BatchSizeModel {
   // the overflow goes to spare slots).
   bool worstCaseFloor = false;
   uint8_t burstEvery = 0;
-  // Header octets the slot form leaves out of that worst case (16: index,
-  // period and time, mac/beacon/bsn_slot_batch.hpp); 0: the full message.
+  // Header octets the slot form leaves out of that worst case (18: index,
+  // period, time and the dropped component's field,
+  // bsn/app/slot_batch_writer.hpp); 0: the full message.
   uint8_t omittedHeaderOctets = 0;
   const char* name = "compact";
   // Trace-driven (the default, DeltaBatchMeasured): every batch's octets
@@ -48,8 +49,8 @@ struct BatchSizeModel {
 // admission can rely on.
 BatchSizeModel DeltaBatchWorstCase();
 // The default: admission on the typical slot-form OrientationDeltaBatch
-// (header without index, period and time at its worst case: flags 2,
-// dropped component 2, values tag and length 2; first sample 6, then 4
+// (slot-form header at its worst case: a flag change 2, values tag and
+// length 2; first sample 6, then 4
 // octets a sample: docs/app-profile.md measures 3.7-3.9 payload octets per
 // sample at 50-200 Hz, header included), with 1 batch in 30 at the worst
 // case (6 per sample: an assumption, not measured) to exercise the overflow rule.

@@ -8,6 +8,7 @@
 #include "batch_size_trace.hpp"
 #include "bsn/app/delta_batch.hpp"
 #include "bsn/app/messages.hpp"
+#include "bsn/app/slot_batch_writer.hpp"
 #include "bsn/mac/beacon/bsn_slot_batch.hpp"
 
 namespace bsn::bench {
@@ -26,29 +27,39 @@ TEST(BatchSizeTrace, SizesAreTheEncodedSlotFormBatches) {
   ASSERT_EQ(trace.Segments(), 7u);
   ASSERT_EQ(trace.SamplesPerSegment(), 400u);
   for (size_t segment = 0; segment < trace.Segments(); ++segment) {
-    for (size_t start = 0; start + 7 <= 400; start += 37) {
-      app::DeltaBatchEncoder encoder(7);
-      encoder.Start(0, 0, 0);
-      encoder.SetFlags(bsn_OrientationFlag_ORIENTATION_FLAG_CALIBRATED);
-      for (size_t i = 0; i < 7; ++i) ASSERT_EQ(encoder.Append(trace.SegmentSamples(segment)[start + i]), Error::kNone);
-      uint8_t wire[128];
-      size_t length = 0;
-      ASSERT_EQ(app::EncodeFields(bsn_OrientationDeltaBatch_fields, &encoder.GetBatch(), MutableByteView(wire, sizeof(wire)),
-                                  length),
-                Error::kNone);
-      EXPECT_EQ(trace.SegmentBatchOctets(segment, start, 7), length) << segment << " " << start;
-      // The coordinator rebuilds a standard batch of 7 samples from it.
+    for (size_t start = 1; start + 7 <= 400; start += 37) {
+      // A stream past its first batch (which carried the index and the
+      // flags), as the node's writer and the coordinator's restorer see it.
+      app::SlotBatchWriter writer;
       mac::BsnSlotBatchRestorer restorer;
       restorer.Configure(10000, 0);
+      uint8_t wire[128];
       uint8_t full[160];
+      size_t length = 0;
       uint16_t fullLength = 0;
       mac::BsnSlotBatchHeader header;
+      size_t taken = 0;
+      ASSERT_EQ(writer.WriteSamples(&trace.SegmentSamples(segment)[start - 1], 1, 0,
+                                    bsn_OrientationFlag_ORIENTATION_FLAG_CALIBRATED,
+                                    MutableByteView(wire, sizeof(wire)), length, taken),
+                Error::kNone);
+      ASSERT_EQ(restorer.Restore(ByteView(wire, length), MutableByteView(full, sizeof(full)), fullLength, header),
+                Error::kNone);
+      ASSERT_EQ(writer.WriteSamples(&trace.SegmentSamples(segment)[start], 7, 1,
+                                    bsn_OrientationFlag_ORIENTATION_FLAG_CALIBRATED,
+                                    MutableByteView(wire, sizeof(wire)), length, taken),
+                Error::kNone);
+      ASSERT_EQ(taken, 7u);
+      EXPECT_EQ(trace.SegmentBatchOctets(segment, start, 7), length) << segment << " " << start;
+      // The coordinator rebuilds a standard batch of 7 samples from it.
       ASSERT_EQ(restorer.Restore(ByteView(wire, length), MutableByteView(full, sizeof(full)), fullLength, header),
                 Error::kNone);
       EXPECT_EQ(header.samples, 7u);
       bsn_OrientationDeltaBatch rebuilt;
       ASSERT_EQ(app::ParseMessage(ByteView(full, fullLength), rebuilt), Error::kNone);
       EXPECT_EQ(rebuilt.values_count, 21u);
+      EXPECT_EQ(rebuilt.first_sample_index, 1u);
+      EXPECT_EQ(rebuilt.flags, static_cast<uint32_t>(bsn_OrientationFlag_ORIENTATION_FLAG_CALIBRATED));
     }
   }
 }
@@ -61,11 +72,12 @@ TEST(BatchSizeTrace, DistributionOfWalkingAt100Hz) {
   EXPECT_LE(stats.p50, stats.p90);
   EXPECT_LE(stats.p90, stats.p99);
   EXPECT_LE(stats.p99, stats.max);
-  // 6 header octets + 3 values per sample at 1-2 octets each; the slot-form
-  // worst case is 6 + 6 n = 48.
-  EXPECT_GT(stats.meanOctets, 6.0 + 7 * 3.0 - 1.0);
-  EXPECT_LT(stats.meanOctets, 6.0 + 7 * 4.0);
-  EXPECT_LE(stats.max, 48u);
+  // 2 header octets (the values' tag and length: unchanged flags and the
+  // dropped component cost nothing in slot form) + 3 values per sample at
+  // 1-2 octets each; the slot-form worst case is 2 + 6 n = 44.
+  EXPECT_GT(stats.meanOctets, 2.0 + 7 * 3.0 - 1.0);
+  EXPECT_LT(stats.meanOctets, 2.0 + 7 * 4.0);
+  EXPECT_LE(stats.max, 44u);
   EXPECT_EQ(stats.unencodable, 0u);
   // Same motion, same seeds: the same sizes.
   const BatchSizeTrace again(100, ShortWalk());

@@ -1,119 +1,177 @@
-// Slot-frame batches: the node leaves out of its OrientationDeltaBatch what
-// the schedule implies (period, first-sample time, and the index except at
-// resynchronisation points); the coordinator rebuilds the standard message
-// byte for byte, checked through nanopb against the node's full encoding.
+// Slot-frame batches: the node's SlotBatchWriter leaves out of its
+// OrientationDeltaBatch what the schedule implies (period, first-sample
+// time, the index except at resynchronisation points, unchanged flags, the
+// dropped component's own field); the coordinator's BsnSlotBatchRestorer
+// rebuilds the standard message byte for byte, checked through nanopb
+// against the node's full encoding.
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
+#include <utility>
 #include <vector>
 
 #include "bsn/app/delta_batch.hpp"
 #include "bsn/app/messages.hpp"
+#include "bsn/app/slot_batch_writer.hpp"
 #include "bsn/mac/beacon/bsn_slot_batch.hpp"
+#include "bsn/stack/protobuf_wire.hpp"
 
 namespace bsn::mac::test {
 namespace {
 
 constexpr uint32_t kPeriodUs = 10000;     // 100 Hz
 constexpr uint32_t kSample0Us = 4000123;  // the node's sampling phase in network time
+constexpr uint32_t kCalibrated = bsn_OrientationFlag_ORIENTATION_FLAG_CALIBRATED;
+constexpr uint32_t kDisturbed = bsn_OrientationFlag_ORIENTATION_FLAG_MAGNETIC_DISTURBANCE;
 
-app::Quaternion Attitude(uint32_t aIndex) {
-  const float angle = 0.02f * static_cast<float>(aIndex);  // a slow turn about a tilted axis
+// A slow turn about a tilted axis; aLargest is the component near 1 (the
+// one the delta coding leaves out).
+app::Quaternion Attitude(uint32_t aIndex, uint32_t aLargest = 0) {
+  const float angle = 0.02f * static_cast<float>(aIndex);
   const float s = std::sin(angle / 2);
-  return app::Quaternion{std::cos(angle / 2), 0.6f * s, 0.0f, 0.8f * s};
+  float c[4] = {std::cos(angle / 2), 0.6f * s, 0.0f, 0.8f * s};
+  std::swap(c[0], c[aLargest]);
+  return app::Quaternion{c[0], c[1], c[2], c[3]};
 }
 
 // The batch the node would send outside the schedule (every field), and the
-// slot frame it sends instead.
+// slot frame its stream's writer makes of it instead.
 struct NodeBatch {
   std::vector<uint8_t> full;
   std::vector<uint8_t> slot;
+  bsn_OrientationDeltaBatch batch = bsn_OrientationDeltaBatch_init_zero;
 };
 
-NodeBatch Encode(uint32_t aFirst, uint32_t aCount, bool aCarryIndex) {
+NodeBatch Encode(app::SlotBatchWriter& aWriter, uint32_t aFirst, uint32_t aCount, uint32_t aFlags = kCalibrated,
+                 uint32_t aLargest = 0) {
   NodeBatch out;
-  for (int pass = 0; pass < 2; ++pass) {
-    app::DeltaBatchEncoder encoder;
-    const bool full = pass == 0;
-    encoder.Start(full || aCarryIndex ? aFirst : 0, full ? kPeriodUs : 0, full ? kSample0Us + aFirst * kPeriodUs : 0);
-    for (uint32_t k = 0; k < aCount; ++k) EXPECT_EQ(encoder.Append(Attitude(aFirst + k)), Error::kNone);
-    uint8_t buffer[app::kMaxAppPayload];
-    size_t length = 0;
-    // The slot form has no period, so it is no valid standalone message
-    // (WriteMessage would refuse it): the node encodes it unvalidated.
-    if (full) {
-      EXPECT_EQ(app::WriteMessage(encoder.GetBatch(), MutableByteView(buffer, sizeof(buffer)), length), Error::kNone);
-    } else {
-      EXPECT_EQ(app::EncodeFields(bsn_OrientationDeltaBatch_fields, &encoder.GetBatch(),
-                                  MutableByteView(buffer, sizeof(buffer)), length),
-                Error::kNone);
-    }
-    (full ? out.full : out.slot).assign(buffer, buffer + length);
-  }
+  app::DeltaBatchEncoder encoder;
+  encoder.Start(aFirst, kPeriodUs, kSample0Us + aFirst * kPeriodUs);
+  encoder.SetFlags(aFlags);
+  for (uint32_t k = 0; k < aCount; ++k) EXPECT_EQ(encoder.Append(Attitude(aFirst + k, aLargest)), Error::kNone);
+  out.batch = encoder.GetBatch();
+  uint8_t buffer[app::kMaxAppPayload];
+  size_t length = 0;
+  EXPECT_EQ(app::WriteMessage(out.batch, MutableByteView(buffer, sizeof(buffer)), length), Error::kNone);
+  out.full.assign(buffer, buffer + length);
+  const size_t expected = aWriter.Size(out.batch);
+  EXPECT_EQ(aWriter.Write(out.batch, MutableByteView(buffer, sizeof(buffer)), length), Error::kNone);
+  EXPECT_EQ(length, expected);
+  out.slot.assign(buffer, buffer + length);
   return out;
 }
 
-TEST(BsnSlotBatch, CoordinatorRebuildsIndexPeriodAndTimeExactly) {
+// What the restorer makes of a slot frame (kNone expected), as a vector.
+std::vector<uint8_t> Restore(BsnSlotBatchRestorer& aRestorer, const std::vector<uint8_t>& aSlot,
+                             BsnSlotBatchHeader& aHeader) {
+  uint8_t restored[app::kMaxAppPayload + kBsnSlotBatchRestoredOctets];
+  uint16_t length = 0;
+  EXPECT_EQ(aRestorer.Restore(ByteView(aSlot.data(), aSlot.size()), MutableByteView(restored, sizeof(restored)), length,
+                              aHeader),
+            Error::kNone);
+  return std::vector<uint8_t>(restored, restored + length);
+}
+
+TEST(BsnSlotBatch, CoordinatorRebuildsIndexPeriodTimeFlagsAndDroppedComponentExactly) {
+  app::SlotBatchWriter writer;
   BsnSlotBatchRestorer restorer;
   restorer.Configure(kPeriodUs, kSample0Us);
   // Batches of one interval (7 samples at 100 Hz, BO 2), one cut short by
-  // the slot's room (overflow: 3) and its remainder (4).
-  const uint32_t counts[] = {7, 7, 3, 4, 7, 7};
-  uint32_t first = 0;
-  for (size_t b = 0; b < sizeof(counts) / sizeof(counts[0]); ++b) {
-    const NodeBatch batch = Encode(first, counts[b], b == 0);
-    // Period (tag + 2 octets) and time (tag + 4) are gone, the index
-    // (tag + 1-2 octets) too after the first batch.
-    EXPECT_LE(batch.slot.size() + 8, batch.full.size()) << b;
-    uint8_t restored[app::kMaxAppPayload + kBsnSlotBatchRestoredOctets];
-    uint16_t length = 0;
+  // the slot's room (overflow: 3) and its remainder (4); the flags change
+  // twice (a magnetic disturbance comes and goes, then no calibration at
+  // all: field 4 left out of the full message); every dropped component.
+  struct Step {
+    uint32_t count, flags, largest;
+  };
+  const Step steps[] = {{7, kCalibrated, 0},  {7, kCalibrated, 1}, {3, kCalibrated | kDisturbed, 1},
+                        {4, kCalibrated | kDisturbed, 2}, {7, kCalibrated, 3}, {7, 0, 0}, {7, 0, 2}};
+  uint32_t first = 5000;  // a stream starts at the node's running sample count
+  for (size_t b = 0; b < sizeof(steps) / sizeof(steps[0]); ++b) {
+    const bool carries = b == 0;
+    EXPECT_EQ(writer.CarriesIndexNext(), carries) << b;
+    const NodeBatch batch = Encode(writer, first, steps[b].count, steps[b].flags, steps[b].largest);
+    ASSERT_EQ(batch.batch.dropped_component, steps[b].largest) << b;
+    // Left out: period and time always, the index except in the first
+    // batch, the flags unless they changed, the dropped component's field
+    // (it rides in the values' field number).
+    const bool flagsChanged = b == 0 || steps[b].flags != steps[b - 1].flags;
+    const uint32_t change = steps[b].flags ^ (b == 0 ? 0 : steps[b - 1].flags);
+    const size_t leftOut = (carries ? 0 : wire::Uint32FieldLength(1, first)) + wire::Uint32FieldLength(2, kPeriodUs) +
+                           wire::Uint32FieldLength(3, kSample0Us + first * kPeriodUs) +
+                           wire::Uint32FieldLength(4, steps[b].flags) + wire::Uint32FieldLength(5, steps[b].largest);
+    const size_t added = flagsChanged ? wire::Uint32FieldLength(4, change) : 0;
+    EXPECT_EQ(batch.slot.size(), batch.full.size() - leftOut + added) << b;
     BsnSlotBatchHeader header;
-    ASSERT_EQ(restorer.Restore(ByteView(batch.slot.data(), batch.slot.size()),
-                               MutableByteView(restored, sizeof(restored)), length, header),
-              Error::kNone)
-        << b;
+    const std::vector<uint8_t> restored = Restore(restorer, batch.slot, header);
     EXPECT_EQ(header.firstSampleIndex, first);
     EXPECT_EQ(header.samplePeriodUs, kPeriodUs);
     EXPECT_EQ(header.firstSampleTimeUs, kSample0Us + first * kPeriodUs);
-    EXPECT_EQ(header.samples, counts[b]);
-    EXPECT_EQ(header.indexCarried, b == 0 && first != 0);  // index 0 is not written (proto3)
+    EXPECT_EQ(header.flags, steps[b].flags);
+    EXPECT_EQ(header.droppedComponent, steps[b].largest);
+    EXPECT_EQ(header.samples, steps[b].count);
+    EXPECT_EQ(header.indexCarried, carries);
     // Byte for byte what the node encodes with every field (nanopb writes
-    // fields in number order, the prefix puts 1-3 first).
-    EXPECT_EQ(std::vector<uint8_t>(restored, restored + length), batch.full) << b;
+    // fields in number order and leaves zero scalars out, as the restorer).
+    EXPECT_EQ(restored, batch.full) << b;
+    EXPECT_LE(restored.size(), batch.slot.size() + kBsnSlotBatchRestoredOctets);
     bsn_OrientationDeltaBatch parsed = bsn_OrientationDeltaBatch_init_zero;
-    ASSERT_EQ(app::ParseMessage(ByteView(restored, length), parsed), Error::kNone);
+    ASSERT_EQ(app::ParseMessage(ByteView(restored.data(), restored.size()), parsed), Error::kNone);
     EXPECT_EQ(parsed.first_sample_index, first);
     EXPECT_EQ(parsed.first_sample_time_us, kSample0Us + first * kPeriodUs);
-    EXPECT_EQ(parsed.values_count, 3 * counts[b]);
-    first += counts[b];
+    EXPECT_EQ(parsed.flags, steps[b].flags);
+    EXPECT_EQ(parsed.values_count, 3 * steps[b].count);
+    first += steps[b].count;
   }
   EXPECT_EQ(restorer.NextIndex(), first);
 }
 
-TEST(BsnSlotBatch, AfterALossOnlyABatchCarryingItsIndexResynchronises) {
+TEST(BsnSlotBatch, StreamStartingAtIndexZeroCarriesItExplicitly) {
+  app::SlotBatchWriter writer;
   BsnSlotBatchRestorer restorer;
   restorer.Configure(kPeriodUs, kSample0Us);
-  uint8_t restored[160];
-  uint16_t length = 0;
+  const NodeBatch batch = Encode(writer, 0, 7);
+  // proto3 would leave a zero index out; the slot form writes it, so a
+  // batch that carries its index always says so.
+  EXPECT_EQ(batch.slot[0], 0x08);
+  EXPECT_EQ(batch.slot[1], 0x00);
   BsnSlotBatchHeader header;
-  const NodeBatch first = Encode(0, 7, true);
-  ASSERT_EQ(restorer.Restore(ByteView(first.slot.data(), first.slot.size()), MutableByteView(restored, sizeof(restored)),
-                             length, header),
-            Error::kNone);
-  restorer.MarkLost();  // the coordinator reported batches lost: the count is unknown
-  const NodeBatch blind = Encode(21, 7, false);
-  EXPECT_EQ(restorer.Restore(ByteView(blind.slot.data(), blind.slot.size()), MutableByteView(restored, sizeof(restored)),
-                             length, header),
-            Error::kNotFound);
-  const NodeBatch resync = Encode(28, 7, true);  // the node dropped a batch: it carries the index
-  ASSERT_EQ(restorer.Restore(ByteView(resync.slot.data(), resync.slot.size()),
-                             MutableByteView(restored, sizeof(restored)), length, header),
-            Error::kNone);
+  EXPECT_EQ(Restore(restorer, batch.slot, header), batch.full);
   EXPECT_TRUE(header.indexCarried);
-  EXPECT_EQ(header.firstSampleTimeUs, kSample0Us + 28 * kPeriodUs);
-  EXPECT_EQ(std::vector<uint8_t>(restored, restored + length), resync.full);
-  EXPECT_EQ(restorer.NextIndex(), 35u);
+  EXPECT_EQ(header.firstSampleIndex, 0u);
+}
+
+TEST(BsnSlotBatch, AfterALossOnlyABatchCarryingItsIndexResynchronises) {
+  app::SlotBatchWriter writer;
+  BsnSlotBatchRestorer restorer;
+  restorer.Configure(kPeriodUs, kSample0Us);
+  BsnSlotBatchHeader header;
+  const NodeBatch first = Encode(writer, 0, 7, kCalibrated);
+  EXPECT_EQ(Restore(restorer, first.slot, header), first.full);
+  const NodeBatch disturbed = Encode(writer, 7, 7, kCalibrated | kDisturbed);
+  EXPECT_EQ(Restore(restorer, disturbed.slot, header), disturbed.full);
+  // The next batches never reach the coordinator; it reports them lost.
+  (void)Encode(writer, 14, 7, kCalibrated);
+  restorer.MarkLost();
+  // A batch coded against flags the coordinator never saw is refused.
+  const NodeBatch blind = Encode(writer, 21, 7, kCalibrated);
+  uint8_t out[160];
+  uint16_t length = 0;
+  EXPECT_EQ(restorer.Restore(ByteView(blind.slot.data(), blind.slot.size()), MutableByteView(out, sizeof(out)), length,
+                             header),
+            Error::kNotFound);
+  // The node dropped a batch from its full ring: the next carries its index
+  // and its flags against 0, so the stale reference does not matter.
+  writer.CarryIndexNext();
+  const NodeBatch resync = Encode(writer, 35, 7, kCalibrated);
+  EXPECT_EQ(Restore(restorer, resync.slot, header), resync.full);
+  EXPECT_TRUE(header.indexCarried);
+  EXPECT_EQ(header.flags, kCalibrated);
+  EXPECT_EQ(header.firstSampleTimeUs, kSample0Us + 35 * kPeriodUs);
+  EXPECT_EQ(restorer.NextIndex(), 42u);
+  // And the stream goes on from there without index or flags.
+  const NodeBatch next = Encode(writer, 42, 7, kCalibrated);
+  EXPECT_EQ(next.slot[0], wire::Tag(app::kSlotFieldValuesWDropped, wire::kWireLength));
+  EXPECT_EQ(Restore(restorer, next.slot, header), next.full);
 }
 
 TEST(BsnSlotBatch, MalformedSlotBatchesAreRefusedAndChangeNothing) {
@@ -125,17 +183,93 @@ TEST(BsnSlotBatch, MalformedSlotBatchesAreRefusedAndChangeNothing) {
   const auto restore = [&](std::vector<uint8_t> aMsdu, size_t aRoom = sizeof(out)) {
     return restorer.Restore(ByteView(aMsdu.data(), aMsdu.size()), MutableByteView(out, aRoom), length, header);
   };
-  EXPECT_EQ(restore({0x10, 0x90, 0x4e}), Error::kParse);        // a period: not a slot batch
-  EXPECT_EQ(restore({0x18, 0x01}), Error::kParse);              // a time
-  EXPECT_EQ(restore({0x32, 0x02, 0x02, 0x04}), Error::kParse);  // 2 values: not whole samples
-  EXPECT_EQ(restore({0x32, 0x05, 0x02, 0x04}), Error::kParse);  // packed field cut short
-  EXPECT_EQ(restore({0x28, 0x80}), Error::kParse);              // varint cut short
-  EXPECT_EQ(restore({0x2d, 0, 0, 0, 0}), Error::kParse);        // fixed32: not in the message
-  const NodeBatch good = Encode(0, 7, true);
+  EXPECT_EQ(restore({0x10, 0x90, 0x4e, 0x32, 0x03, 2, 4, 6}), Error::kParse);  // a period: not a slot batch
+  EXPECT_EQ(restore({0x18, 0x01, 0x32, 0x03, 2, 4, 6}), Error::kParse);        // a time
+  EXPECT_EQ(restore({0x28, 0x01, 0x32, 0x03, 2, 4, 6}), Error::kParse);        // dropped component in field 5
+  EXPECT_EQ(restore({0x52, 0x03, 2, 4, 6}), Error::kParse);                    // values in field 10
+  EXPECT_EQ(restore({0x32, 0x03, 2, 4, 6, 0x3a, 0x03, 2, 4, 6}), Error::kParse);  // values twice
+  EXPECT_EQ(restore({0x08, 0x01, 0x08, 0x02, 0x32, 0x03, 2, 4, 6}), Error::kParse);  // index twice
+  EXPECT_EQ(restore({0x20, 0x01}), Error::kParse);                  // no samples
+  EXPECT_EQ(restore({0x32, 0x00}), Error::kParse);                  // an empty values field
+  EXPECT_EQ(restore({0x32, 0x02, 0x02, 0x04}), Error::kParse);      // 2 values: not whole samples
+  EXPECT_EQ(restore({0x32, 0x05, 0x02, 0x04}), Error::kParse);      // packed field cut short
+  EXPECT_EQ(restore({0x32, 0x03, 2, 4, 0x80}), Error::kParse);      // a value cut short
+  EXPECT_EQ(restore({0x20, 0x80}), Error::kParse);                  // varint cut short
+  EXPECT_EQ(restore({0x2d, 0, 0, 0, 0}), Error::kParse);            // fixed32: not in the message
+  app::SlotBatchWriter writer;
+  const NodeBatch good = Encode(writer, 0, 7);
   EXPECT_EQ(restore(good.slot, 10), Error::kNoBufs);
   EXPECT_EQ(restorer.NextIndex(), 0u);
   EXPECT_EQ(restore(good.slot), Error::kNone);
   EXPECT_EQ(restorer.NextIndex(), 7u);
+}
+
+TEST(SlotBatchWriter, WritesTheLongestPrefixThatFitsTheSlotAndKeepsTheRest) {
+  std::vector<app::Quaternion> samples;
+  for (uint32_t i = 0; i < 20; ++i) samples.push_back(Attitude(i));
+  app::SlotBatchWriter writer;
+  BsnSlotBatchRestorer restorer;
+  restorer.Configure(kPeriodUs, kSample0Us);
+  constexpr size_t kRoom = 16;
+  uint8_t slot[kRoom];
+  size_t length = 0;
+  size_t taken = 0;
+  ASSERT_EQ(writer.WriteSamples(samples.data(), samples.size(), 100, kCalibrated, MutableByteView(slot, kRoom), length,
+                                taken),
+            Error::kNone);
+  ASSERT_GT(taken, 1u);
+  ASSERT_LT(taken, samples.size());
+  EXPECT_LE(length, kRoom);
+  // One more sample would not have fitted.
+  app::SlotBatchWriter fresh;
+  uint8_t larger[64];
+  size_t longer = 0;
+  size_t all = 0;
+  ASSERT_EQ(fresh.WriteSamples(samples.data(), taken + 1, 100, kCalibrated, MutableByteView(larger, sizeof(larger)),
+                               longer, all),
+            Error::kNone);
+  EXPECT_EQ(all, taken + 1);
+  EXPECT_GT(longer, kRoom);
+  // The rest goes in the next batch of the stream, without index.
+  uint8_t second[64];
+  size_t secondLength = 0;
+  size_t secondTaken = 0;
+  ASSERT_EQ(writer.WriteSamples(samples.data() + taken, samples.size() - taken, static_cast<uint32_t>(100 + taken),
+                                kCalibrated, MutableByteView(second, sizeof(second)), secondLength, secondTaken),
+            Error::kNone);
+  EXPECT_EQ(secondTaken, samples.size() - taken);
+  BsnSlotBatchHeader header;
+  EXPECT_FALSE(Restore(restorer, std::vector<uint8_t>(slot, slot + length), header).empty());
+  EXPECT_EQ(header.firstSampleIndex, 100u);
+  EXPECT_EQ(header.samples, taken);
+  EXPECT_FALSE(Restore(restorer, std::vector<uint8_t>(second, second + secondLength), header).empty());
+  EXPECT_FALSE(header.indexCarried);
+  EXPECT_EQ(header.firstSampleIndex, 100u + taken);
+  EXPECT_EQ(restorer.NextIndex(), 120u);
+}
+
+TEST(SlotBatchWriter, RefusesWhatItCannotWriteAndStaysWhereItWas) {
+  app::SlotBatchWriter writer;
+  const app::Quaternion one[1] = {Attitude(0)};
+  uint8_t tiny[3];
+  size_t length = 7;
+  size_t taken = 7;
+  EXPECT_EQ(writer.WriteSamples(one, 1, 9, kCalibrated, MutableByteView(tiny, sizeof(tiny)), length, taken),
+            Error::kNoBufs);
+  EXPECT_EQ(length, 0u);
+  EXPECT_EQ(taken, 0u);
+  EXPECT_TRUE(writer.CarriesIndexNext());
+  const app::Quaternion zero[1] = {app::Quaternion{0, 0, 0, 0}};
+  uint8_t room[32];
+  EXPECT_EQ(writer.WriteSamples(zero, 1, 9, kCalibrated, MutableByteView(room, sizeof(room)), length, taken),
+            Error::kInvalidArgs);
+  bsn_OrientationDeltaBatch empty = bsn_OrientationDeltaBatch_init_zero;
+  EXPECT_EQ(writer.Write(empty, MutableByteView(room, sizeof(room)), length), Error::kInvalidArgs);
+  bsn_OrientationDeltaBatch badDropped = bsn_OrientationDeltaBatch_init_zero;
+  badDropped.values_count = 3;
+  badDropped.dropped_component = 4;
+  EXPECT_EQ(writer.Write(badDropped, MutableByteView(room, sizeof(room)), length), Error::kInvalidArgs);
+  EXPECT_TRUE(writer.CarriesIndexNext());
 }
 
 }  // namespace

@@ -1,16 +1,18 @@
-// Slot-frame batch header (docs/streaming.md, "Slot batches"): in a BSN
-// schedule slot the node sends its OrientationDeltaBatch without the fields
-// the schedule already implies: sample_period_us (2) comes from the
-// stream's admitted rate, first_sample_time_us (3) from the stream's
-// sampling phase in network time and the sample index, and
-// first_sample_index (1) from the count of samples delivered so far (the
-// coordinator hands batches up once and in order). The node includes field 1
-// only in its first batch and after it dropped a batch; the node itself is
-// the slot owner / MAC source. The coordinator rebuilds the full, standard
-// protobuf message before forwarding it to the host: it prefixes fields 1-3
-// (protobuf merges the fields of concatenated messages), so the samples
-// stay byte for byte what the node encoded. Wire-format arithmetic only: no
-// protobuf library in the MAC.
+// Slot-frame batches (docs/streaming.md, "Slot batches"): in a BSN schedule
+// slot the node sends its OrientationDeltaBatch in slot form
+// (bsn/app/slot_batch_writer.hpp writes it): without sample_period_us (2),
+// which the stream's admitted rate gives, and first_sample_time_us (3),
+// which the stream's sampling phase in network time and the index give;
+// first_sample_index (1) only in a batch that carries it (the stream's
+// first, and the first after the node dropped a batch), otherwise the
+// coordinator counts the samples it has handed up once and in order; the
+// flags (4) as their change against the stream's previous batch; and the
+// dropped component (5) in the field number of the packed values (6 + the
+// component, fields 6-9). The coordinator rebuilds the full, standard
+// message before forwarding it to the host, byte for byte what nanopb
+// writes for it (fields in number order, zero scalars left out, the
+// residuals copied unchanged). Wire-format arithmetic only: no protobuf
+// library in the MAC.
 #pragma once
 
 #include <cstdint>
@@ -20,18 +22,24 @@
 
 namespace bsn::mac {
 
-// Fields 1-3 as the coordinator prefixes them: 3 tags + 3 varints of <= 5.
-constexpr uint8_t kBsnSlotBatchRestoredOctets = 18;
+// The most a rebuilt batch is longer than its slot form: fields 1-3
+// (3 tags + 3 varints of <= 5) and the flags (tag + varint of <= 5), the
+// dropped component (tag + 1); the values' tag keeps its length.
+constexpr uint8_t kBsnSlotBatchRestoredOctets = 26;
 
 struct BsnSlotBatchHeader {
   uint32_t firstSampleIndex = 0;
   uint32_t samplePeriodUs = 0;
   uint32_t firstSampleTimeUs = 0;  // network time mod 2^32
+  uint32_t flags = 0;
+  uint8_t droppedComponent = 0;
   uint8_t samples = 0;
   bool indexCarried = false;  // the frame had field 1 (a resynchronisation point)
 };
 
-// One stream's reconstruction state on the coordinator.
+// One stream's reconstruction state on the coordinator: the next sample
+// index and the previous batch's flags. Restore the stream's batches in the
+// order the coordinator delivers them (once, in sequence order).
 class BsnSlotBatchRestorer {
  public:
   // aSample0TimeUs: network time (mod 2^32) of sample index 0, the node's
@@ -44,9 +52,10 @@ class BsnSlotBatchRestorer {
   uint32_t NextIndex() const { return mNextIndex; }
 
   // Rebuilds the full OrientationDeltaBatch of aSlotMsdu into aOut.
-  // kParse: not a slot batch (a field 2 or 3 present, an unknown wire type,
-  // values not a whole number of samples, cut varints); kNotFound: not
-  // synced; kNoBufs: aOut too small. Nothing changes on an error.
+  // kParse: not a slot batch (a field other than 1, 4 and one of 6-9, a
+  // field twice, no values, an unknown wire type, values not a whole
+  // number of samples, cut varints); kNotFound: not synced; kNoBufs: aOut
+  // too small. Nothing changes on an error.
   [[nodiscard]] Error Restore(ByteView aSlotMsdu, MutableByteView aOut, uint16_t& aLength,
                               BsnSlotBatchHeader& aHeader);
 
@@ -54,7 +63,8 @@ class BsnSlotBatchRestorer {
   uint32_t mPeriodUs = 0;
   uint32_t mSample0TimeUs = 0;
   uint32_t mNextIndex = 0;
-  bool mSynced = true;  // a stream starts at index 0
+  uint32_t mPreviousFlags = 0;  // reference of the next batch's flag change
+  bool mSynced = true;          // a stream starts at index 0
 };
 
 }  // namespace bsn::mac
