@@ -21,6 +21,7 @@
 #include "bsn/node/app/simulated_sensor_source.hpp"
 #include "bsn/sim/body/body_model.hpp"
 #include "bsn/sim/body/segment_truth.hpp"
+#include "bsn/sim/sim_board.hpp"
 #include "bsn/stack/virtual_scheduler.hpp"
 
 namespace {
@@ -43,13 +44,6 @@ class CountingUplink final : public node::Uplink {
   uint64_t octets = 0;
 };
 
-class Board final : public node::NodeBoard {
- public:
-  void SetLed(bool) override {}
-  void Reboot() override {}
-  uint16_t GetBatteryMv() const override { return 3700; }
-};
-
 struct Row {
   double payloadPerSample = 0;
   double framePerSample = 0;
@@ -63,7 +57,7 @@ Row Run(const sim::BodyModel& aBody, sim::Segment aSegment, uint16_t aRateHz, bs
   node::SimulatedSensorSource sensors(truth, 42 + static_cast<uint64_t>(aSegment));
   CountingUplink uplink;
   node::LocalNetworkClock clock;
-  Board board;
+  sim::SimBoard board;
   node::NodeApp app(scheduler, sensors, uplink, clock, board, nullptr, nullptr);
   node::NodeAppSettings settings;
   settings.rateHz = aRateHz;

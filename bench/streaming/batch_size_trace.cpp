@@ -11,6 +11,7 @@
 #include "bsn/node/app/simulated_sensor_source.hpp"
 #include "bsn/sim/body/body_model.hpp"
 #include "bsn/sim/body/segment_truth.hpp"
+#include "bsn/sim/sim_board.hpp"
 #include "bsn/stack/virtual_scheduler.hpp"
 
 namespace bsn::bench {
@@ -19,13 +20,6 @@ namespace {
 class DiscardUplink final : public node::Uplink {
  public:
   Error Send(app::ClusterId, ByteView) override { return Error::kNone; }
-};
-
-class IdleBoard final : public node::NodeBoard {
- public:
-  void SetLed(bool) override {}
-  void Reboot() override {}
-  uint16_t GetBatteryMv() const override { return 3700; }
 };
 
 sim::MotionScript ScriptFor(sim::MotionKind aMotion, double aSeconds) {
@@ -75,7 +69,7 @@ std::vector<app::Quaternion> RecordSegment(const sim::BodyModel& aBody, sim::Seg
   node::SimulatedSensorSource sensors(truth, 42 + static_cast<uint64_t>(aSegment));
   DiscardUplink uplink;
   node::LocalNetworkClock clock;
-  IdleBoard board;
+  sim::SimBoard board;
   node::NodeApp app(scheduler, sensors, uplink, clock, board, nullptr, nullptr);
   node::NodeAppSettings settings;
   settings.rateHz = static_cast<uint16_t>(aRateHz);

@@ -21,6 +21,9 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from cli_check import CliCheck  # noqa: E402
+
 ANNEX_C_KEY = "c0c1c2c3c4c5c6c7c8c9cacbcccdcecf"
 # 802.15.4-2006 Annex C.2.1-C.2.3 secured MPDUs without FCS, and the
 # plaintext of their private payload (C.2.1: MIC only, the beacon payload
@@ -44,53 +47,45 @@ def with_fcs(hex_body):
     return hex_body + "%02x%02x" % (crc & 0xff, crc >> 8)
 
 
-def run(bsn, args):
-    return subprocess.run([bsn] + args, capture_output=True, text=True)
-
-
-def decode(bsn, psdu_hex, *args):
-    r = run(bsn, ["frame", "decode", "--json"] + list(args) + [psdu_hex])
+def decode(cli, psdu_hex, *args):
+    r = cli.run("frame", "decode", "--json", *args, psdu_hex)
     if r.returncode != 0:
         raise AssertionError("decode failed: %s" % r.stderr)
     return json.loads(r.stdout)
 
 
 def main():
-    bsn = sys.argv[1]
-    failures = []
-
-    def check(cond, what):
-        if not cond:
-            failures.append(what)
+    cli = CliCheck(sys.argv[1])
+    check = cli.check
 
     # Annex C.2 frames with their key.
     for name, body, plaintext, mic_ok in ANNEX_C:
-        s = decode(bsn, with_fcs(body), "--key", ANNEX_C_KEY)["security"]
+        s = decode(cli, with_fcs(body), "--key", ANNEX_C_KEY)["security"]
         check(s["plaintext_payload_hex"] == plaintext, "%s: plaintext %s" % (name, s["plaintext_payload_hex"]))
         check(s["mic_ok"] is mic_ok, "%s: mic_ok %s" % (name, s["mic_ok"]))
         check(s["nonce_source"] == "ac:de:48:00:00:00:00:01", "%s: nonce source %s" % (name, s["nonce_source"]))
         # Without a key nothing is added (the JSON of docs/frame-json.md as before).
-        s = decode(bsn, with_fcs(body))["security"]
+        s = decode(cli, with_fcs(body))["security"]
         check("mic_ok" not in s, "%s: mic_ok without --key" % name)
 
     # Tampered: one bit of C.2.3's ciphertext, FCS recomputed.
     body = ANNEX_C[2][1]
     octets = bytearray.fromhex(body)
     octets[len(octets) - 9] ^= 0x01  # the encrypted capability octet
-    s = decode(bsn, with_fcs(octets.hex()), "--key", ANNEX_C_KEY)["security"]
+    s = decode(cli, with_fcs(octets.hex()), "--key", ANNEX_C_KEY)["security"]
     check(s["mic_ok"] is False, "tampered C.2.3: mic_ok %s" % s["mic_ok"])
     check(s["plaintext_payload_hex"] is None, "tampered C.2.3: plaintext shown")
     # A tampered MIC-only frame (C.2.1 beacon payload) too.
     octets = bytearray.fromhex(ANNEX_C[0][1])
     octets[-9] ^= 0x80
-    s = decode(bsn, with_fcs(octets.hex()), "--key", ANNEX_C_KEY)["security"]
+    s = decode(cli, with_fcs(octets.hex()), "--key", ANNEX_C_KEY)["security"]
     check(s["mic_ok"] is False, "tampered C.2.1: mic_ok %s" % s["mic_ok"])
 
     # Wrong key alone fails; the right one among several is found.
     wrong = "c0c1c2c3c4c5c6c7c8c9cacbcccdcece"
-    s = decode(bsn, with_fcs(ANNEX_C[2][1]), "--key", wrong)["security"]
+    s = decode(cli, with_fcs(ANNEX_C[2][1]), "--key", wrong)["security"]
     check(s["mic_ok"] is False, "wrong key: mic_ok %s" % s["mic_ok"])
-    s = decode(bsn, with_fcs(ANNEX_C[2][1]), "--key", wrong, "--key", ANNEX_C_KEY)["security"]
+    s = decode(cli, with_fcs(ANNEX_C[2][1]), "--key", wrong, "--key", ANNEX_C_KEY)["security"]
     check(s["mic_ok"] is True and s["key"] == 1, "two keys: %s" % s)
 
     # encode -> decode at every level and key id mode, short source + --src-ext.
@@ -105,12 +100,12 @@ def main():
             counter += 1
             args = ["frame", "encode", "--key", key, "--level", str(level), "--key-id-mode", str(mode),
                     "--key-index", "3", "--frame-counter", str(counter), "--src-ext", NODE_EXT] + sources[mode]
-            r = run(bsn, args + [json.dumps(base)])
+            r = cli.run(*args, json.dumps(base))
             if r.returncode != 0:
-                failures.append("encode level %d mode %d: %s" % (level, mode, r.stderr))
+                check(False, "encode level %d mode %d: %s" % (level, mode, r.stderr))
                 continue
             psdu = r.stdout.strip()
-            frame = decode(bsn, psdu, "--key", key, "--src-ext", NODE_EXT)
+            frame = decode(cli, psdu, "--key", key, "--src-ext", NODE_EXT)
             s = frame["security"]
             where = "round trip level %d mode %d" % (level, mode)
             check(frame["mac"]["fcs_ok"] and frame["error"] is None, where + ": bad frame")
@@ -123,22 +118,22 @@ def main():
                   frame["mac"]["payload_hex"])
             # Another sender address in the nonce must not verify.
             if level != 4:
-                s = decode(bsn, psdu, "--key", key, "--src-ext", "00:12:4b:00:00:00:10:01")["security"]
+                s = decode(cli, psdu, "--key", key, "--src-ext", "00:12:4b:00:00:00:10:01")["security"]
                 check(s["mic_ok"] is False, where + ": verified with the wrong nonce source")
 
     # Keys from the JSON (security.key_hex, src_ext), extended source in the frame.
     j = {"mac": {"frame_type": 1, "frame_version": 1, "security_enabled": True, "pan_id_compression": True,
                  "seq": 1, "dst_pan": "0xabcd", "dst_addr": "0x0000", "src_addr": NODE_EXT, "payload_hex": "c0ffee"},
          "security": {"level": 5, "key_id_mode": 1, "key_index": 1, "frame_counter": 7, "key_hex": key}}
-    r = run(bsn, ["frame", "encode", json.dumps(j)])
+    r = cli.run("frame", "encode", json.dumps(j))
     check(r.returncode == 0, "encode with security.key_hex: %s" % r.stderr)
     if r.returncode == 0:
         secured = r.stdout.strip()
-        s = decode(bsn, secured, "--key", key)["security"]
+        s = decode(cli, secured, "--key", key)["security"]
         check(s["plaintext_payload_hex"] == "c0ffee" and s["mic_ok"] is True, "JSON key round trip: %s" % s)
         # decode --json | encode (no key) gives back the same octets.
-        full = decode(bsn, secured)
-        r = run(bsn, ["frame", "encode", json.dumps(full)])
+        full = decode(cli, secured)
+        r = cli.run("frame", "encode", json.dumps(full))
         check(r.stdout.strip() == secured, "secured frame decode|encode round trip")
 
     # tshark verifies and decrypts a frame we secured.
@@ -147,7 +142,7 @@ def main():
             pcap = os.path.join(tmp, "secured.pcap")
             j["security"]["key_hex"] = key
             j["mac"]["payload_hex"] = "48656c6c6f20424e53"
-            r = run(bsn, ["frame", "encode", "--pcap", pcap, json.dumps(j)])
+            r = cli.run("frame", "encode", "--pcap", pcap, json.dumps(j))
             check(r.returncode == 0, "encode --pcap: %s" % r.stderr)
             out = subprocess.run(
                 ["tshark", "-r", pcap, "-o", 'uat:ieee802154_keys:"%s","1","No hash"' % key,
@@ -181,21 +176,18 @@ def main():
         (["frame", "encode", "--key", key, "--level", "5", json.dumps(base)], "--src-ext"),
         (["frame", "encode", "--key", key, "--level", "9", "--src-ext", NODE_EXT, json.dumps(base)], "level"),
     ]:
-        r = run(bsn, args)
+        r = cli.run(*args)
         # 2 from the command's own checks; CLI11's range checks exit non-zero too.
         check(r.returncode != 0 and expect in r.stderr, "%s: rc %d, %r" % (args[:4], r.returncode, r.stderr))
 
     # Without --src-ext a short-source frame says why it was not decrypted.
-    r = run(bsn, ["frame", "encode", "--key", key, "--level", "5", "--key-id-mode", "1", "--key-index", "1",
-                  "--frame-counter", "1", "--src-ext", NODE_EXT, json.dumps(base)])
-    s = decode(bsn, r.stdout.strip(), "--key", key)["security"]
+    r = cli.run("frame", "encode", "--key", key, "--level", "5", "--key-id-mode", "1", "--key-index", "1",
+                "--frame-counter", "1", "--src-ext", NODE_EXT, json.dumps(base))
+    s = decode(cli, r.stdout.strip(), "--key", key)["security"]
     check(s["mic_ok"] is None and "--src-ext" in (s["decrypt_error"] or ""), "short source without --src-ext: %s" % s)
 
-    for f in failures:
-        print("FAIL:", f)
-    print("%d failures" % len(failures))
-    return 1 if failures else 0
+    cli.finish()
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    main()

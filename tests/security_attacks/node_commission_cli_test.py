@@ -6,25 +6,20 @@ and that node stops sending (told to leave), removing an unknown node is
 refused by the coordinator (exit 1, "unknown node"); wrong arguments exit
 2 naming what was expected, before anything is sent."""
 import json
+import os
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from cli_check import CliCheck  # noqa: E402
+
 BSN = sys.argv[1]
-failures = []
+cli = CliCheck(BSN)
+run, check = cli.run, cli.check
 
 # The published ZigBee example install code (CRC b5c3 least significant first).
 GOOD_CODE = "83FED3407A939723A5C639B26916D505C3B5"
 FIRST_NODE = "00:12:4b:00:00:a0:00:01"  # lower-body-7's first node (sim kNodeIeeeBase + 1)
-
-
-def check(condition, what):
-    if not condition:
-        failures.append(what)
-        print("FAIL:", what)
-
-
-def run(*args, timeout=30):
-    return subprocess.run([BSN, *args], capture_output=True, text=True, timeout=timeout)
 
 
 # Wrong arguments: refused before connecting (the port is never listened on).
@@ -71,5 +66,4 @@ if len(nodes) == 7:
     check(sent[0] < 0.8 * min(sent[1:]), "the removed node stopped sending: %s" % sent)
     print("frames sent per node:", sent)
 
-print("%d failure(s)" % len(failures))
-sys.exit(1 if failures else 0)
+cli.finish()

@@ -6,17 +6,13 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from cli_check import CliCheck  # noqa: E402
+
 BSN = sys.argv[1]
-
-
-def run(*args):
-    return subprocess.run([BSN, *args], capture_output=True, text=True, timeout=120)
-
-
-def check(condition, message):
-    if not condition:
-        print("FAIL:", message)
-        sys.exit(1)
+# Later checks read the output of earlier ones: stop at the first failure.
+cli = CliCheck(BSN, stop_at_first_failure=True, timeout=120)
+run, check = cli.run, cli.check
 
 
 listing = run("sim", "--list")

@@ -11,18 +11,12 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from cli_check import CliCheck  # noqa: E402
+
 BSN = sys.argv[1]
-failures = []
-
-
-def check(condition, what):
-    if not condition:
-        failures.append(what)
-        print("FAIL:", what)
-
-
-def run(*args, timeout=30):
-    return subprocess.run([BSN, *args], capture_output=True, text=True, timeout=timeout)
+cli = CliCheck(BSN)
+run, check = cli.run, cli.check
 
 
 with tempfile.TemporaryDirectory() as tmp:
@@ -67,5 +61,4 @@ with tempfile.TemporaryDirectory() as tmp:
     star = run("sim", "star", "--realtime", "--seconds", "1")
     check(star.returncode == 2 and "body scenario" in star.stderr, "--realtime on star: %r" % star.stderr)
 
-print("%d failure(s)" % len(failures))
-sys.exit(1 if failures else 0)
+cli.finish()

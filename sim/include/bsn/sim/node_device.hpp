@@ -28,19 +28,10 @@
 #include "bsn/phy/medium.hpp"
 #include "bsn/phy/sim_radio.hpp"
 #include "bsn/sim/crystal_clock.hpp"
+#include "bsn/sim/sim_board.hpp"
 #include "bsn/stack/virtual_scheduler.hpp"
 
 namespace bsn::sim {
-
-// The board of a simulated node: no LED, a reboot is only counted, a fixed
-// battery voltage.
-class SimBoard final : public node::NodeBoard {
- public:
-  void SetLed(bool) override {}
-  void Reboot() override { ++mReboots; }
-  uint16_t GetBatteryMv() const override { return 3900; }
-  uint32_t mReboots = 0;
-};
 
 // A simulated node's flash for its frame counter: give the same one to the
 // NodeDevice that replaces a rebooted node (NodeDeviceConfig::
