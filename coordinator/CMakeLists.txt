@@ -9,6 +9,8 @@ bsn_core_library(bsn_coordinator
   src/key_rotation_frames.cpp
   src/coordinator_security.cpp
   src/joiner_security.cpp
+  src/router_security.cpp
+  src/trust_centre_frames.cpp
   src/node_table.cpp
   src/host_link_output.cpp
   src/coordinator.cpp

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "bsn/coordinator/key_rotation_frames.hpp"
+#include "bsn/coordinator/trust_centre_frames.hpp"
 #include "bsn/crypto/constant_time.hpp"
 #include "bsn/mac/security/network_security.hpp"
 
@@ -66,6 +67,14 @@ void CoordinatorSecurity::Sweep() {
 }
 
 Error CoordinatorSecurity::PrepareAdmission(uint64_t aIeee, uint16_t aPanId) {
+  // A rejoin request under the network key (e.g. a router's child whose
+  // router was lost): the device holds the key; it keeps its device entry
+  // (and frame counter) and needs no key transport.
+  const mac::AcceptedFrameSecurity& frame = mHook.LastAccepted();
+  if (frame.secured && !frame.linkKey && mac::IsNetworkPeer(mSecurity, aIeee)) {
+    ++mCounters.securedRejoins;
+    return Error::kNone;
+  }
   BSN_RETURN_IF_ERROR(mac::AddNetworkPeer(mSecurity, aIeee, mac::kShortAddressUseExtended, aPanId));
   const Commissioned* entry = FindCommissioned(aIeee);
   if (entry == nullptr) {
@@ -90,6 +99,9 @@ Error CoordinatorSecurity::PrepareAdmission(uint64_t aIeee, uint16_t aPanId) {
 }
 
 void CoordinatorSecurity::HandleChildJoined(uint64_t aIeee, uint16_t aShortAddress, uint16_t aPanId) {
+  for (RemoteJoiner& joiner : mRemoteJoiners) {
+    if (joiner.ieee == aIeee) joiner = RemoteJoiner{};  // Now our own child.
+  }
   if (mac::AddNetworkPeer(mSecurity, aIeee, aShortAddress, aPanId) != Error::kNone) {
     ++mCounters.keySendFailures;
     return;
@@ -116,6 +128,105 @@ void CoordinatorSecurity::ResendPendingKeys(nwk::NldeDataSink& aNwk) {
   for (const LinkKeyUse& use : mLinkKeyInUse) {
     if (use.ieee != 0 && use.shortAddress != 0xffff) SendKey(use, aNwk);
   }
+  for (const RemoteJoiner& joiner : mRemoteJoiners) {
+    if (joiner.ieee != 0) SendTunnelledKey(joiner, aNwk);
+  }
+}
+
+size_t CoordinatorSecurity::PendingRemoteJoiners() const {
+  size_t count = 0;
+  for (const RemoteJoiner& joiner : mRemoteJoiners) count += joiner.ieee != 0 ? 1 : 0;
+  return count;
+}
+
+void CoordinatorSecurity::HandleNwkData(uint16_t aSrc, uint16_t aDst, ByteView aNsdu, uint8_t aLqi) {
+  UpdateDevice update;
+  if (ParseUpdateDeviceFrame(aNsdu, update) != Error::kNotFound) {
+    HandleUpdateDevice(aSrc, aNsdu);
+    return;
+  }
+  // A router relays a child's frames only once the child uses the network
+  // key (it is exempt from the minimum for data requests alone).
+  CompleteRemoteJoiner(aSrc);
+  if (mAps != nullptr) mAps->HandleNwkData(aSrc, aDst, aNsdu, aLqi);
+}
+
+void CoordinatorSecurity::CompleteRemoteJoiner(uint16_t aShortAddress) {
+  for (RemoteJoiner& joiner : mRemoteJoiners) {
+    if (joiner.ieee == 0 || joiner.shortAddress != aShortAddress) continue;
+    joiner = RemoteJoiner{};
+    ++mCounters.remoteJoinsCompleted;
+  }
+}
+
+void CoordinatorSecurity::HandleUpdateDevice(uint16_t aRouter, ByteView aNsdu) {
+  UpdateDevice update;
+  const mac::AcceptedFrameSecurity& frame = mHook.LastAccepted();
+  // From a router that holds the network key (never under a link key).
+  if (ParseUpdateDeviceFrame(aNsdu, update) != Error::kNone || !frame.secured || frame.linkKey || mNwk == nullptr ||
+      update.status != UpdateDeviceStatus::kUnsecuredJoin || update.deviceIeee == 0) {
+    ++mCounters.updatesRefused;
+    return;
+  }
+  ++mCounters.updatesReceived;
+  if (FindCommissioned(update.deviceIeee) == nullptr) {
+    uint8_t nsdu[kRemoveDeviceFrameLength] = {};
+    ByteWriter writer(nsdu, sizeof(nsdu));
+    if (WriteRemoveDeviceFrame(update.deviceIeee, mApsCounter++, writer) == Error::kNone) {
+      IgnoreError(mNwk->SendNwkData(aRouter, writer.Written(), 0));
+    }
+    ++mCounters.remoteJoinsRefused;
+    return;
+  }
+  RemoteJoiner* slot = nullptr;
+  for (RemoteJoiner& joiner : mRemoteJoiners) {
+    if (joiner.ieee == update.deviceIeee) slot = &joiner;
+  }
+  for (RemoteJoiner& joiner : mRemoteJoiners) {
+    if (slot == nullptr && joiner.ieee == 0) slot = &joiner;
+  }
+  // The device's frames reach us through the router, but a rejoin request
+  // of its own (its router lost) comes from its address under the key.
+  if (slot == nullptr || mac::AddNetworkPeer(mSecurity, update.deviceIeee, update.deviceShort, mPanId) != Error::kNone) {
+    ++mCounters.updatesRefused;  // The device gets no key; the router's table entry times out with it.
+    return;
+  }
+  // The application first: it reports the node (HandleChildJoined, which
+  // also ends any direct-child state of the device here).
+  if (mApp != nullptr) mApp->HandleChildJoined(update.deviceShort, update.deviceIeee);
+  *slot = RemoteJoiner{update.deviceIeee, update.deviceShort, aRouter};
+  SendTunnelledKey(*slot, *mNwk);
+}
+
+void CoordinatorSecurity::SendTunnelledKey(const RemoteJoiner& aJoiner, nwk::NldeDataSink& aNwk) {
+  const Commissioned* entry = FindCommissioned(aJoiner.ieee);
+  uint8_t inner[kSecuredTransportKeyFrameLength] = {};
+  uint8_t nsdu[kTunnelledTransportKeyFrameLength] = {};
+  ByteWriter innerWriter(inner, sizeof(inner));
+  ByteWriter writer(nsdu, sizeof(nsdu));
+  Error error = entry != nullptr ? WriteSecuredKey(*entry, false, innerWriter) : Error::kNotFound;
+  if (error == Error::kNone) error = WriteTunnelFrame(aJoiner.ieee, innerWriter.Written(), mApsCounter++, writer);
+  // To the router, one hop; it relays the inner frame to its child.
+  if (error == Error::kNone) error = aNwk.SendNwkData(aJoiner.parent, writer.Written(), 1);
+  ++(error == Error::kNone ? mCounters.remoteKeysSent : mCounters.remoteKeySendFailures);
+  crypto::SecureZero(inner, sizeof(inner));
+  crypto::SecureZero(nsdu, sizeof(nsdu));
+}
+
+Error CoordinatorSecurity::WriteSecuredKey(const Commissioned& aEntry, bool aNext, ByteWriter& aWriter) {
+  uint8_t transportKey[crypto::kAesKeySize] = {};
+  TransportKey key;
+  std::memcpy(key.key, aNext ? mNextKey : mNetworkKey, sizeof(key.key));
+  key.sequenceNumber = static_cast<uint8_t>(aNext ? mKeySequence + 1 : mKeySequence);
+  key.destinationIeee = aEntry.ieee;
+  key.sourceIeee = mOwnIeee;
+  Error error = DeriveKeyTransportKey(mAes, aEntry.linkKey, transportKey);
+  if (error == Error::kNone) {
+    error = WriteSecuredTransportKeyFrame(mAes, transportKey, key, mApsCounter++, NextApsFrameCounter(), aWriter);
+  }
+  crypto::SecureZero(key.key, sizeof(key.key));
+  crypto::SecureZero(transportKey, sizeof(transportKey));
+  return error;
 }
 
 void CoordinatorSecurity::SendKey(const LinkKeyUse& aUse, nwk::NldeDataSink& aNwk) {
@@ -163,20 +274,9 @@ Error CoordinatorSecurity::SendNextKey(uint64_t aIeee, uint16_t aShortAddress, n
     ++mCounters.nextKeySendFailures;
     return Error::kNotFound;
   }
-  uint8_t transportKey[crypto::kAesKeySize] = {};
-  TransportKey key;
-  std::memcpy(key.key, mNextKey, sizeof(key.key));
-  key.sequenceNumber = static_cast<uint8_t>(mKeySequence + 1);
-  key.destinationIeee = aIeee;
-  key.sourceIeee = mOwnIeee;
   uint8_t nsdu[kSecuredTransportKeyFrameLength] = {};
   ByteWriter writer(nsdu, sizeof(nsdu));
-  Error error = DeriveKeyTransportKey(mAes, entry->linkKey, transportKey);
-  if (error == Error::kNone) {
-    error = WriteSecuredTransportKeyFrame(mAes, transportKey, key, mApsCounter++, NextApsFrameCounter(), writer);
-  }
-  crypto::SecureZero(key.key, sizeof(key.key));
-  crypto::SecureZero(transportKey, sizeof(transportKey));
+  Error error = WriteSecuredKey(*entry, true, writer);
   // Radius 1: the coordinator's own children.
   if (error == Error::kNone) error = aNwk.SendNwkData(aShortAddress, writer.Written(), 1);
   if (error == Error::kNone) {

@@ -18,6 +18,9 @@ Error JoinerSecurity::InitWithInstallCode(uint64_t aOwnIeee, ByteView aInstallCo
   const Error installed = mac::InstallLinkKey(mSecurity, aOwnIeee, linkKey);
   std::memset(linkKey, 0, sizeof(linkKey));
   BSN_RETURN_IF_ERROR(installed);
+  // A router parent relays our key in an unsecured data frame (it is
+  // exempt from the minimum only while we join through it).
+  BSN_RETURN_IF_ERROR(mac::AllowExemptDevices(mSecurity, mac::FrameType::kData, mac::CommandId::kDataRequest));
   mHook.SetJoining(true, aOwnIeee);
   return mSecurity.Restore();
 }
@@ -30,7 +33,9 @@ Error JoinerSecurity::InitWithNetworkKey(uint64_t aOwnIeee, const uint8_t aNetwo
 }
 
 void JoinerSecurity::HandleJoined(const mac::Mac& aMac, uint16_t aParentShort) {
-  mParentIeee = aMac.Pib().coordExtendedAddress;
+  const bool trustCentre = aParentShort == mac::kTrustCentreShortAddress;
+  // An NWK rejoin does not associate: the MAC still names the old parent.
+  mParentIeee = trustCentre && mTrustCentreIeee != 0 ? mTrustCentreIeee : aMac.Pib().coordExtendedAddress;
   mParentShort = aParentShort;
   mPanId = aMac.Pib().panId;
   // Frames without addresses, and the implicit lookup, mean the coordinator.
@@ -38,10 +43,19 @@ void JoinerSecurity::HandleJoined(const mac::Mac& aMac, uint16_t aParentShort) {
   if (mac::HasLinkKey(mSecurity, mOwnIeee)) {
     IgnoreError(mac::AddLinkKeyDevice(mSecurity, mOwnIeee, mParentIeee, aParentShort, mPanId));
   }
-  if (HasNetworkKey()) IgnoreError(mac::AddNetworkPeer(mSecurity, mParentIeee, aParentShort, mPanId));
+  if (HasNetworkKey()) {
+    IgnoreError(mac::AddNetworkPeer(mSecurity, mParentIeee, aParentShort, mPanId));
+  } else if (!trustCentre) {
+    // Joining through a router: it may send us its relayed frame unsecured.
+    IgnoreError(mac::SetDeviceExempt(mSecurity, mParentIeee, true));
+  }
 }
 
 void JoinerSecurity::HandleNwkData(uint16_t aSrc, uint16_t aDst, ByteView aNsdu, uint8_t aLqi) {
+  if (!mHook.LastAccepted().secured) {
+    HandleRelayedKeyTransport(aSrc, aNsdu);  // Nothing else unsecured goes further.
+    return;
+  }
   TransportKey key;
   const Error parsed = ParseTransportKeyFrame(aNsdu, key);
   if (parsed != Error::kNotFound) {
@@ -65,6 +79,39 @@ void JoinerSecurity::HandleKeyTransport(uint16_t aSrc, Error aParsed, TransportK
     ++mCounters.keysRefused;
     return;
   }
+  CompleteKeyInstall(aKey);
+}
+
+void JoinerSecurity::HandleRelayedKeyTransport(uint16_t aSrc, ByteView aNsdu) {
+  TransportKey key;
+  uint32_t frameCounter = 0;
+  // Only while we join, from the router we associated with, under our own
+  // key-transport key (which only the trust centre holding our install
+  // code can have used), to us.
+  const Error parsed = mHasKeyTransportKey && mHook.IsJoining() && aSrc == mParentShort &&
+                               aSrc != mac::kTrustCentreShortAddress
+                           ? ParseSecuredTransportKeyFrame(mAes, mKeyTransportKey, aNsdu, key, frameCounter)
+                           : Error::kNotFound;
+  if (parsed == Error::kNotFound) {
+    ++mCounters.unsecuredDropped;
+    return;
+  }
+  if (parsed != Error::kNone || key.destinationIeee != mOwnIeee ||
+      mac::InstallNetworkKey(mSecurity, key.key) != Error::kNone ||
+      mac::AddNetworkPeer(mSecurity, mParentIeee, mParentShort, mPanId) != Error::kNone ||
+      mac::AddNetworkPeer(mSecurity, key.sourceIeee, mac::kTrustCentreShortAddress, mPanId) != Error::kNone) {
+    crypto::SecureZero(key.key, sizeof(key.key));
+    ++mCounters.keysRefused;
+    return;
+  }
+  IgnoreError(mac::SetDeviceExempt(mSecurity, mParentIeee, false));
+  mParentApsFrameCounter = frameCounter;
+  mHaveParentApsFrameCounter = true;
+  CompleteKeyInstall(key);
+}
+
+void JoinerSecurity::CompleteKeyInstall(TransportKey& aKey) {
+  mTrustCentreIeee = aKey.sourceIeee;
   crypto::SecureZero(aKey.key, sizeof(aKey.key));
   mKeySequence = aKey.sequenceNumber;
   mHasNextKey = false;
@@ -75,9 +122,11 @@ void JoinerSecurity::HandleKeyTransport(uint16_t aSrc, Error aParsed, TransportK
 }
 
 bool JoinerSecurity::HandleRotationCommand(uint16_t aSrc, ByteView aNsdu) {
-  // Both commands come from our parent under the network key at the MAC.
+  // Both commands come from the trust centre (our parent, or relayed by
+  // it) under the network key at the MAC.
   const mac::AcceptedFrameSecurity& frame = mHook.LastAccepted();
-  const bool fromParent = frame.secured && !frame.linkKey && aSrc == mParentShort;
+  const bool fromParent = frame.secured && !frame.linkKey &&
+                          (aSrc == mParentShort || aSrc == mac::kTrustCentreShortAddress);
   uint8_t sequence = 0;
   const Error switchParsed = ParseSwitchKeyFrame(aNsdu, sequence);
   if (switchParsed != Error::kNotFound) {
@@ -94,7 +143,8 @@ bool JoinerSecurity::HandleRotationCommand(uint16_t aSrc, ByteView aNsdu) {
                            : Error::kNotFound;
   if (parsed == Error::kNotFound) return false;
   const bool fresh = !mHaveParentApsFrameCounter || frameCounter > mParentApsFrameCounter;
-  if (parsed != Error::kNone || !fromParent || !fresh || key.sourceIeee != mParentIeee ||
+  const uint64_t trustCentre = mTrustCentreIeee != 0 ? mTrustCentreIeee : mParentIeee;
+  if (parsed != Error::kNone || !fromParent || !fresh || key.sourceIeee != trustCentre ||
       key.destinationIeee != mOwnIeee || key.sequenceNumber == mKeySequence) {
     crypto::SecureZero(key.key, sizeof(key.key));
     ++mCounters.nextKeysRefused;

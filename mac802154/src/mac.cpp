@@ -112,6 +112,7 @@ Status Mac::MlmeStartRequest(PanId aPanId, uint8_t aChannel, bool aPanCoordinato
   if (status != Status::kSuccess) return status;
   mPib.panId = aPanId;
   mPib.panCoordinator = aPanCoordinator;
+  mPib.coordinator = true;
   mPib.rxOnWhenIdle = true;  // a nonbeacon coordinator listens all the time
   UpdateReceiver();
   return Status::kSuccess;

@@ -88,12 +88,12 @@ void Mac::FinishAssociation(ShortAddress aAddress, Status aStatus) {
 }
 
 void Mac::HandleAssociationRequestFrame(const Frame& aFrame) {
-  if (!mPib.panCoordinator || !mPib.associationPermit || !aFrame.src.IsExtended()) return;
+  if (!mPib.coordinator || !mPib.associationPermit || !aFrame.src.IsExtended()) return;
   mUpper.HandleMlmeAssociateIndication(aFrame.src.extendedAddress, aFrame.command.capability);
 }
 
 Status Mac::MlmeAssociateResponse(ExtendedAddress aDevice, ShortAddress aAssocShortAddress, AssociationStatus aStatus) {
-  if (!mPib.panCoordinator) return Status::kInvalidParameter;
+  if (!mPib.coordinator) return Status::kInvalidParameter;
   Frame frame;
   frame.type = static_cast<uint8_t>(FrameType::kCommand);
   frame.command.id = CommandId::kAssociationResponse;
@@ -128,7 +128,7 @@ Status Mac::MlmeDisassociateRequest(const MacAddress& aDevice, PanId aDevicePanI
   frame.dst = aDevice;
   frame.dstPanId = aDevicePanId;
   frame.src = MacAddress::Extended(mExtendedAddress);  // 7.3.3.1: extended source
-  if (aTxIndirect && mPib.panCoordinator) {
+  if (aTxIndirect && mPib.coordinator) {
     uint8_t psdu[kMaxPsduLength];
     ByteWriter writer(psdu, sizeof(psdu));
     if (WriteFrame(frame, writer) != Error::kNone) return Status::kInvalidParameter;

@@ -9,7 +9,7 @@ Status Mac::McpsDataRequest(const ::bsn::mac::McpsDataRequest& aRequest) {
     return Status::kInvalidAddress;
   }
   if (aRequest.srcAddrMode == AddressMode::kNone && aRequest.dst.IsNone()) return Status::kInvalidAddress;
-  if (aRequest.indirect && (!mPib.panCoordinator || aRequest.dst.IsNone())) return Status::kInvalidParameter;
+  if (aRequest.indirect && (!mPib.coordinator || aRequest.dst.IsNone())) return Status::kInvalidParameter;
   if (mScanning) return Status::kScanInProgress;
 
   Frame frame;

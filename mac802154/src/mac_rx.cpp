@@ -132,7 +132,7 @@ void Mac::HandleCommandFrame(const Frame& aFrame, const phy::RxFrame& aRx) {
   switch (aFrame.command.id) {
     case CommandId::kBeaconRequest:
       // A beacon-enabled coordinator keeps to its periodic beacons (7.5.2.1.2).
-      if (mPib.panCoordinator && !mBeaconTx.IsRunning()) SendBeacon();
+      if (mPib.coordinator && !mBeaconTx.IsRunning()) SendBeacon();
       break;
     case CommandId::kAssociationRequest: HandleAssociationRequestFrame(aFrame); break;
     case CommandId::kAssociationResponse: HandleAssociationResponseFrame(aFrame); break;

@@ -9,7 +9,7 @@ bsn_add_test(faults_test
 # library of bench/soak/CMakeLists.txt (the soak runs it too).
 if(TARGET bsn_fault_network)
   bsn_add_test(faults_network_test
-    SOURCES node_reboot_test.cpp coordinator_restart_test.cpp interference_burst_test.cpp
+    SOURCES node_reboot_test.cpp coordinator_restart_test.cpp interference_burst_test.cpp router_loss_test.cpp router_admission_test.cpp
     LIBS bsn_fault_network)
 
   # The soak program for 30 virtual seconds: it runs, prints its table and

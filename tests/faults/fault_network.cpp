@@ -11,6 +11,7 @@ namespace {
 
 constexpr uint64_t kCoordinatorIeee = 0x00124b0000c00001ULL;
 constexpr uint64_t kNodeIeeeBase = 0x00124b0000a00000ULL;
+constexpr uint64_t kRouterIeee = 0x00124b0000b00001ULL;
 constexpr TimeUs kTickUs = 10000;         // host link delivered every 10 ms
 constexpr TimeUs kJoinStaggerUs = 29000;  // as the body network switches nodes on
 constexpr TimeUs kFormUs = 500000;
@@ -20,6 +21,14 @@ phy::Position NodePosition(size_t aIndex) {
   const double x = 0.15 + 0.05 * static_cast<double>(aIndex % 4);
   const double y = (aIndex % 2 == 0 ? 0.1 : -0.1) * static_cast<double>(1 + aIndex / 4);
   return phy::Position{x, y, -0.3};
+}
+
+// The router at the chest, its children around it, all about 0.5 m from
+// the coordinator at the waist.
+constexpr phy::Position kRouterPosition{0.1, 0.0, 0.2};
+phy::Position RouterChildPosition(size_t aChild) {
+  return phy::Position{kRouterPosition.x + 0.1 + 0.05 * static_cast<double>(aChild), (aChild % 2 == 0 ? 0.1 : -0.1),
+                       kRouterPosition.z + 0.1};
 }
 
 }  // namespace
@@ -41,7 +50,10 @@ FaultNetwork::FaultNetwork(const FaultNetworkConfig& aConfig)
   mSamples.resize(aConfig.nodes);
   mReceived.assign(aConfig.nodes, 0);
   mLost.assign(aConfig.nodes, 0);
-  for (size_t i = 0; i < aConfig.nodes; ++i) mPositions.push_back(NodePosition(i));
+  for (size_t i = 0; i < aConfig.nodes; ++i) {
+    const size_t direct = aConfig.nodes - std::min(aConfig.routerChildren, aConfig.nodes);
+    mPositions.push_back(i < direct ? NodePosition(i) : RouterChildPosition(i - direct));
+  }
   Rng keyRng = mScheduler.CreateRng(7);  // the key the coordinator was given at manufacture
   for (uint8_t& b : mNetworkKey) b = static_cast<uint8_t>(keyRng.NextUint32());
   mDecoder = std::make_unique<host::HostLinkDecoder>([this](const host::Event& aEvent) { HandleEvent(aEvent); });
@@ -50,21 +62,54 @@ FaultNetwork::FaultNetwork(const FaultNetworkConfig& aConfig)
 FaultNetwork::~FaultNetwork() {
   mTick.Stop();
   mNodes.clear();
+  mRouter.reset();
   mCoordinator.reset();
   mCoordinatorRadio.reset();
 }
 
 uint64_t FaultNetwork::NodeIeee(size_t aIndex) const { return kNodeIeeeBase + aIndex + 1; }
+uint64_t FaultNetwork::RouterIeee() const { return kRouterIeee; }
+
+bool FaultNetwork::JoinNodes(size_t aFirst, size_t aEnd, TimeUs aTimeoutUs) {
+  for (size_t i = aFirst; i < aEnd; ++i) {
+    NodeOn(i);
+    mScheduler.RunFor(kJoinStaggerUs);
+  }
+  return RunUntil(
+             [&] {
+               for (size_t i = aFirst; i < aEnd; ++i) {
+                 if (!mNodes[i]->IsJoined()) return false;
+               }
+               return true;
+             },
+             aTimeoutUs) >= 0;
+}
 
 bool FaultNetwork::Start(TimeUs aTimeoutUs) {
   CoordinatorOn();
   mTick.StartIn(kTickUs);
   mScheduler.RunFor(kFormUs);
-  for (size_t i = 0; i < mNodes.size(); ++i) {
-    NodeOn(i);
-    mScheduler.RunFor(kJoinStaggerUs);
+  const size_t direct = mNodes.size() - std::min(mConfig.routerChildren, mNodes.size());
+  if (mConfig.routerChildren == 0) return JoinNodes(0, mNodes.size(), aTimeoutUs);
+  RouterOn();
+  if (RunUntil([this] { return mRouter->IsReady(); }, aTimeoutUs) < 0 || !JoinNodes(0, direct, aTimeoutUs)) {
+    return false;
   }
-  return RunUntil([this] { return AllJoined(); }, aTimeoutUs) >= 0;
+  IgnoreError(mCoordinator->Nlme().PermitJoining(0));
+  return JoinNodes(direct, mNodes.size(), aTimeoutUs);
+}
+
+void FaultNetwork::RouterOff() { mRouter.reset(); }
+
+void FaultNetwork::RouterOn() {
+  sim::RouterDeviceConfig config;
+  config.ieeeAddress = kRouterIeee;
+  config.streamId = 900 + 1000 * mRouterBoots++;
+  config.channelMask = 1u << mConfig.channel;
+  if (!mConfig.secure) config.security = sim::NodeSecurityMode::kNone;
+  config.frameCounterStore = &mRouterFlash;
+  mRouter = std::make_unique<sim::RouterDevice>(mScheduler, mMedium, kRouterPosition, config);
+  IgnoreError(mRouter->Join());
 }
 
 void FaultNetwork::NodeOff(size_t aIndex) { mNodes[aIndex].reset(); }
@@ -109,6 +154,11 @@ void FaultNetwork::CoordinatorOn() {
     sim::MakeSimulatedInstallCode(NodeIeee(i), code);
     IgnoreError(mCoordinator->App().CommissionNode(NodeIeee(i), ByteView(code, sizeof(code))));
   }
+  if (mConfig.secure && mConfig.routerChildren > 0) {
+    uint8_t code[coordinator::kInstallCodeLength];
+    sim::MakeSimulatedInstallCode(kRouterIeee, code);
+    IgnoreError(mCoordinator->App().CommissionNode(kRouterIeee, ByteView(code, sizeof(code))));
+  }
   coordinator::CoordinatorConfig config;
   config.nlme.channelMask = 1u << mConfig.channel;
   if (mSavedNetwork.panId != 0xffff) {
@@ -147,6 +197,16 @@ std::string FaultNetwork::JoinReport() const {
       std::snprintf(text, sizeof(text), "node %zu: not joined (%u failed attempts)", i + 1, node->JoinFailures());
     }
     out += (out.empty() ? "" : ", ") + std::string(text);
+  }
+  if (mConfig.routerChildren > 0) {
+    if (mRouter == nullptr) {
+      std::snprintf(text, sizeof(text), "router: off");
+    } else {
+      std::snprintf(text, sizeof(text), "router: %s 0x%04x (%u failed attempts)",
+                    mRouter->IsReady() ? "ready" : mRouter->IsJoined() ? "joined, no key" : "not joined",
+                    mRouter->ShortAddress(), mRouter->JoinFailures());
+    }
+    out += ", " + std::string(text);
   }
   return out;
 }

@@ -4,7 +4,8 @@
 // them (sim/src/body_network.cpp), plus what a fault needs: a node or the
 // coordinator switched off and on again (the device object destroyed and
 // rebuilt, as a power cycle loses RAM) and every decoded sample kept for
-// the checks.
+// the checks. Optionally a router (sim::RouterDevice) that the last nodes
+// join through.
 #pragma once
 
 #include <cstdint>
@@ -17,6 +18,7 @@
 #include "bsn/phy/medium.hpp"
 #include "bsn/phy/sim_radio.hpp"
 #include "bsn/sim/node_device.hpp"
+#include "bsn/sim/router_device.hpp"
 #include "bsn/stack/virtual_scheduler.hpp"
 
 namespace bsn::faults {
@@ -40,6 +42,13 @@ struct FaultNetworkConfig {
   // Secure by default (install-code admission, ENC-MIC-32); false: frames
   // in clear, everyone admitted (to tell a security fault from a NWK one).
   bool secure = true;
+  // With a router: the last routerChildren nodes join through it. The
+  // router joins the coordinator first, then the other nodes; then the
+  // coordinator stops permitting joins (NLME-PERMIT-JOINING 0, as a host
+  // would) and these nodes, which would otherwise pick the coordinator
+  // (lower depth), join the router. All stay within the coordinator's
+  // range, so they can rejoin it when the router is lost.
+  size_t routerChildren = 0;
 };
 
 class FaultNetwork {
@@ -80,6 +89,16 @@ class FaultNetwork {
   void CoordinatorOff();
   void CoordinatorOn();
   coordinator::CoordinatorDevice* Coordinator() { return mCoordinator.get(); }
+  // The network key the coordinator was given (for never-on-air checks).
+  const uint8_t* NetworkKey() const { return mNetworkKey; }
+  // The router (null without one, or while off); off destroys it, on
+  // rebuilds it (joining; its flash, the frame counter, survives).
+  sim::RouterDevice* Router() { return mRouter.get(); }
+  uint64_t RouterIeee() const;
+  void RouterOff();
+  void RouterOn();
+  // Node aIndex is one of the router's children by configuration.
+  bool IsRouterChild(size_t aIndex) const { return aIndex + mConfig.routerChildren >= mNodes.size(); }
   bool AllJoined() const;
   // Frames the coordinator's node table counts for node aIndex (0 while
   // the coordinator is off).
@@ -106,6 +125,7 @@ class FaultNetwork {
     node::TruthState GetTruth(TimeUs) const override { return {}; }
   };
 
+  bool JoinNodes(size_t aFirst, size_t aEnd, TimeUs aTimeoutUs);
   void HandleTick();
   void HandleEvent(const host::Event& aEvent);
   int NodeIndexOf(uint16_t aShortAddress, uint64_t aIeee) const;
@@ -121,6 +141,9 @@ class FaultNetwork {
   uint8_t mNetworkKey[crypto::kAesKeySize] = {};
   AtRest mTruth;
   std::vector<phy::Position> mPositions;
+  std::unique_ptr<sim::RouterDevice> mRouter;
+  sim::SimFlash mRouterFlash;
+  uint32_t mRouterBoots = 0;
   std::vector<std::unique_ptr<sim::NodeDevice>> mNodes;
   std::vector<uint32_t> mNodeBoots;
   std::vector<sim::SimFlash> mNodeFlash;     // each node's outgoing frame counter, kept across its reboots

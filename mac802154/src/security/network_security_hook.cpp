@@ -48,10 +48,20 @@ NetworkSecurityHook::Peer* NetworkSecurityHook::FindPeer(const MacAddress& aAddr
 }
 
 Error NetworkSecurityHook::AddLinkKeyPeer(ExtendedAddress aExt, ShortAddress aShort) {
+  return AddPeer(aExt, aShort, false);
+}
+
+Error NetworkSecurityHook::AddUnsecuredPeer(ExtendedAddress aExt, ShortAddress aShort) {
+  BSN_RETURN_IF_ERROR(AddPeer(aExt, aShort, true));
+  return SetDeviceExempt(mSecurity, aExt, true);
+}
+
+Error NetworkSecurityHook::AddPeer(ExtendedAddress aExt, ShortAddress aShort, bool aUnsecured) {
   Peer* free = nullptr;
   for (Peer& peer : mPeers) {
     if (peer.inUse && peer.ext == aExt) {
       peer.shortAddress = aShort;
+      peer.unsecured = aUnsecured;
       return Error::kNone;
     }
     if (!peer.inUse && free == nullptr) free = &peer;
@@ -61,6 +71,7 @@ Error NetworkSecurityHook::AddLinkKeyPeer(ExtendedAddress aExt, ShortAddress aSh
     return Error::kNoBufs;
   }
   free->inUse = true;
+  free->unsecured = aUnsecured;
   free->ext = aExt;
   free->shortAddress = aShort;
   return Error::kNone;
@@ -68,7 +79,9 @@ Error NetworkSecurityHook::AddLinkKeyPeer(ExtendedAddress aExt, ShortAddress aSh
 
 void NetworkSecurityHook::RemoveLinkKeyPeer(ExtendedAddress aExt) {
   for (Peer& peer : mPeers) {
-    if (peer.inUse && peer.ext == aExt) peer = Peer{};
+    if (!peer.inUse || peer.ext != aExt) continue;
+    if (peer.unsecured) IgnoreError(SetDeviceExempt(mSecurity, aExt, false));
+    peer = Peer{};
   }
 }
 
@@ -77,7 +90,13 @@ Status NetworkSecurityHook::SecureFrame(Frame& aFrame, const McpsSecurity& aSecu
   OutgoingSecurity request = ToOutgoingSecurity(aSecurity);
   if (IsNetworkKeyRequest(aSecurity)) {
     const Peer* peer = mJoining ? nullptr : FindPeer(aFrame.dst);
-    if (mJoining || peer != nullptr) {
+    // A joiner shares a key only with the trust centre; a joining child of
+    // ours shares none with us.
+    const bool toRouter = aFrame.dst.IsShort() && aFrame.dst.shortAddress != kTrustCentreShortAddress;
+    if ((mJoining && toRouter) || (peer != nullptr && peer->unsecured)) {
+      request.level = SecurityLevel::kNone;
+      ++mCounters.txUnsecuredJoining;
+    } else if (mJoining || peer != nullptr) {
       request.level = kLinkKeySecurityLevel;
       request.keyIdMode = KeyIdMode::kSource8;
       request.keySource = mJoining ? mOwnExt : peer->ext;
@@ -104,8 +123,10 @@ Status NetworkSecurityHook::UnsecureFrame(MutableByteView aPsdu, Frame& aFrame) 
   if (mLastAccepted.linkKey) {
     ++mCounters.rxLinkKey;
   } else if (header.keyIdMode == KeyIdMode::kIndex) {
-    // The peer proved it holds the network key: back to the network key.
+    // The peer proved it holds the network key: back to the network key
+    // (and no longer exempt from the minimum).
     if (Peer* peer = FindPeer(aFrame.src)) {
+      if (peer->unsecured) IgnoreError(SetDeviceExempt(mSecurity, peer->ext, false));
       *peer = Peer{};
       ++mCounters.peersCompleted;
     }
@@ -166,6 +187,29 @@ void RetireLinkKey(MacSecurity& aSecurity, ExtendedAddress aJoinerExt) {
 
 bool HasLinkKey(MacSecurity& aSecurity, ExtendedAddress aJoinerExt) {
   return aSecurity.Tables().LookupKey(LinkKeyLookup(aJoinerExt)) != nullptr;
+}
+
+Error AllowExemptDevices(MacSecurity& aSecurity, FrameType aType, CommandId aCommand) {
+  SecurityTables& tables = aSecurity.Tables();
+  for (uint8_t i = 0; i < tables.SecurityLevelCount(); ++i) {
+    SecurityLevelDescriptor* level = tables.GetSecurityLevel(i);
+    if (level->frameType != aType || (aType == FrameType::kCommand && level->commandFrameIdentifier != aCommand)) {
+      continue;
+    }
+    level->deviceOverrideSecurityMinimum = true;
+    return Error::kNone;
+  }
+  return Error::kNotFound;
+}
+
+Error SetDeviceExempt(MacSecurity& aSecurity, ExtendedAddress aExt, bool aExempt) {
+  SecurityTables& tables = aSecurity.Tables();
+  for (uint8_t i = 0; i < tables.DeviceCount(); ++i) {
+    if (tables.GetDevice(i)->extAddress != aExt) continue;
+    tables.GetDevice(i)->exempt = aExempt;
+    return Error::kNone;
+  }
+  return Error::kNotFound;
 }
 
 }  // namespace bsn::mac

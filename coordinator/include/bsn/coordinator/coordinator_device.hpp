@@ -86,6 +86,9 @@ class CoordinatorDevice {
       mMac.SetFrameSecurity(&mSecurity.Hook());
       mSecurity.Hook().SetRejectionObserver(&mApp);
       mApp.SetSecurity(&mSecurity);
+      // NWK -> security (routers' Update-Device) -> APS.
+      mSecurity.Bind(mAps, mApp, mNwk);
+      mNwk.SetDataObserver(&mSecurity);
     }
   }
   CoordinatorDevice(const CoordinatorDevice&) = delete;

@@ -19,7 +19,16 @@
 //     NetworkKeySource goes to every remaining device in a Transport-Key
 //     command APS-secured under that device's key-transport key
 //     (key_rotation_frames.hpp), then a Switch-Key broadcast, secured under
-//     the old key, makes it current at both ends.
+//     the old key, makes it current at both ends;
+//  6. a device that joined one of our routers (docs/security.md "Children
+//     of a router"): the router's Update-Device (under the network key)
+//     names it; if commissioned, its Transport-Key, APS-secured under its
+//     key-transport key, goes to the router in a Tunnel command (resent
+//     until the device's first frame arrives) and the application hears of
+//     the child; if not, a Remove-Device makes the router send it away.
+//     A device that rejoins with an NWK rejoin request secured under the
+//     network key is re-admitted without a link-key phase.
+// Sits between the NWK and the APS (NldeObserver): Update-Device ends here.
 // Portable core: fixed tables, no heap.
 #pragma once
 
@@ -31,11 +40,14 @@
 #include "bsn/mac/security/mac_security.hpp"
 #include "bsn/mac/security/network_security_hook.hpp"
 #include "bsn/nwk/nlde.hpp"
+#include "bsn/nwk/nlme.hpp"
 
 namespace bsn::coordinator {
 
 // Install codes the coordinator holds (one per body sensor and spare).
 constexpr size_t kMaxCommissionedNodes = 32;
+// Devices joining through routers at once (until their first frame).
+constexpr size_t kMaxRemoteJoiners = 8;
 
 struct CoordinatorSecurityCounters {
   uint32_t commissioned = 0;          // Install codes accepted.
@@ -49,6 +61,13 @@ struct CoordinatorSecurityCounters {
   uint32_t nextKeysSent = 0;          // APS-secured Transport-Key commands of a rotation handed to the NWK.
   uint32_t nextKeySendFailures = 0;   // The NWK refused one, or the device has no link key here.
   uint32_t keySwitches = 0;           // Switch-Key broadcasts (the new key current here).
+  uint32_t updatesReceived = 0;       // Update-Device commands from routers (under the network key).
+  uint32_t updatesRefused = 0;        // Update-Device commands not under the network key, malformed, or table full.
+  uint32_t remoteKeysSent = 0;        // Tunnel commands (a child's Transport-Key) handed to the NWK.
+  uint32_t remoteKeySendFailures = 0;
+  uint32_t remoteJoinsRefused = 0;    // Devices of a router that were not commissioned: Remove-Device sent.
+  uint32_t remoteJoinsCompleted = 0;  // Devices of a router whose first frame arrived (they hold the key).
+  uint32_t securedRejoins = 0;        // Rejoins under the network key admitted without a link-key phase.
 };
 
 // Where new network keys come from: firmware passes its true random
@@ -62,7 +81,7 @@ class NetworkKeySource {
   virtual void GenerateNetworkKey(uint8_t aKey[crypto::kAesKeySize]) = 0;
 };
 
-class CoordinatorSecurity {
+class CoordinatorSecurity final : public nwk::NldeObserver {
  public:
   // aStore persists the outgoing frame counter (nullptr: in memory only, a
   // simulation that never reboots the device).
@@ -73,6 +92,13 @@ class CoordinatorSecurity {
 
   // Boot: the network key, the level policy, the frame counter restored.
   [[nodiscard]] Error Init(const uint8_t aNetworkKey[crypto::kAesKeySize], uint64_t aOwnIeee);
+  // Step 6's wiring: frames that are not ours go to aAps; aApp hears of a
+  // router's children (HandleChildJoined); aNwk sends Tunnel/Remove-Device.
+  void Bind(nwk::NldeObserver& aAps, nwk::NlmeObserver& aApp, nwk::NldeDataSink& aNwk) {
+    mAps = &aAps;
+    mApp = &aApp;
+    mNwk = &aNwk;
+  }
 
   // Commissioning (from the host): aInstallCode is kInstallCodeLength
   // octets with a valid CRC. kInvalidArgs: bad code; kNoBufs: table full.
@@ -86,7 +112,9 @@ class CoordinatorSecurity {
   void HandleNetworkFormed(uint16_t aPanId);
 
   // Step 1 (the device is admitted). kNoBufs: a security table is full
-  // (the association must then be refused).
+  // (the association must then be refused). For an NWK rejoin request
+  // that came under the network key (the device proved it holds it), no
+  // link-key phase.
   [[nodiscard]] Error PrepareAdmission(uint64_t aIeee, uint16_t aPanId);
   // Step 2: the assigned short address (the NLME's child joined).
   void HandleChildJoined(uint64_t aIeee, uint16_t aShortAddress, uint16_t aPanId);
@@ -98,8 +126,14 @@ class CoordinatorSecurity {
   // Retires the link keys of devices that completed step 3.
   void Sweep();
   // Sends the network key again to joined devices still in the link-key
-  // phase (the first Transport-Key was lost); called periodically.
+  // phase (the first Transport-Key was lost), and through their router to
+  // a router's children that have not sent a frame yet; called periodically.
   void ResendPendingKeys(nwk::NldeDataSink& aNwk);
+  // Step 6: children of routers still waiting for their first frame.
+  size_t PendingRemoteJoiners() const;
+
+  // nwk::NldeObserver.
+  void HandleNwkData(uint16_t aSrc, uint16_t aDst, ByteView aNsdu, uint8_t aLqi) override;
 
   // Step 5. aSource null: removals revoke only (no rotation).
   void SetKeySource(NetworkKeySource* aSource) { mKeySource = aSource; }
@@ -135,13 +169,29 @@ class CoordinatorSecurity {
     uint16_t shortAddress = 0xffff;  // Assigned (step 2), else 0xffff.
     uint16_t panId = 0xffff;
   };
+  // A child of one of our routers, until its first frame arrives.
+  struct RemoteJoiner {
+    uint64_t ieee = 0;  // 0: free.
+    uint16_t shortAddress = 0xffff;
+    uint16_t parent = 0xffff;
+  };
   const Commissioned* FindCommissioned(uint64_t aIeee) const;
   void SendKey(const LinkKeyUse& aUse, nwk::NldeDataSink& aNwk);
   uint32_t NextApsFrameCounter();
+  // An APS-secured Transport-Key of the current (aNext: the next) key for
+  // aIeee under the key-transport key of its install code, into aWriter.
+  Error WriteSecuredKey(const Commissioned& aEntry, bool aNext, ByteWriter& aWriter);
+  void HandleUpdateDevice(uint16_t aRouter, ByteView aNsdu);
+  void SendTunnelledKey(const RemoteJoiner& aJoiner, nwk::NldeDataSink& aNwk);
+  void CompleteRemoteJoiner(uint16_t aShortAddress);
 
   crypto::AesEngine& mAes;
   mac::MacSecurity mSecurity;
   mac::NetworkSecurityHook mHook;
+  nwk::NldeObserver* mAps = nullptr;
+  nwk::NlmeObserver* mApp = nullptr;
+  nwk::NldeDataSink* mNwk = nullptr;
+  RemoteJoiner mRemoteJoiners[kMaxRemoteJoiners];
   Commissioned mCommissioned[kMaxCommissionedNodes];
   LinkKeyUse mLinkKeyInUse[mac::kMaxLinkKeyPeers];
   uint8_t mNetworkKey[crypto::kAesKeySize] = {};

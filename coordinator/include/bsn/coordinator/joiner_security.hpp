@@ -10,6 +10,12 @@
 //    (coordinator allow-list admission).
 // It sits between the NWK and the APS (NldeObserver): Transport-Key and
 // Switch-Key commands end here, everything else goes on to the APS.
+// Through a router (docs/security.md "Children of a router"): the router
+// holds neither our link key nor (before us) a key in common with us, so
+// our frames to it go unsecured and we accept unsecured frames from it
+// (it is exempt from the data minimum while we join), but the only such
+// frame acted on is the trust centre's Transport-Key, APS-secured under
+// the key-transport key of our install code, which the router relays.
 // Key rotation (docs/security.md "Key rotation"): a Transport-Key of the
 // next key, APS-secured under the key-transport key of our install code,
 // from our parent, is held until the parent's Switch-Key of that sequence
@@ -51,6 +57,7 @@ struct JoinerCounters {
   uint32_t nextKeysRefused = 0;      // APS-secured Transport-Keys that failed the MIC, were not from our parent, or stale.
   uint32_t keySwitches = 0;          // Switch-Key commands that made the held key current.
   uint32_t switchesRefused = 0;      // Switch-Key commands without a held key of that sequence, or not from our parent.
+  uint32_t unsecuredDropped = 0;     // Unsecured frames from an exempt parent that were not our APS-secured Transport-Key.
 };
 
 class JoinerSecurity final : public nwk::NldeObserver {
@@ -75,6 +82,8 @@ class JoinerSecurity final : public nwk::NldeObserver {
   // MAC learnt from the association response (aMac.Pib()), at short
   // address aParentShort: frames from it are accepted under the link key
   // and, once installed, the network key.
+  // Rejoined at the trust centre (short 0x0000), the MAC's coordinator
+  // address is the old parent's: the trust centre's EUI-64 from its key is used.
   void HandleJoined(const mac::Mac& aMac, uint16_t aParentShort);
 
   bool HasNetworkKey() { return mac::HasNetworkKey(mSecurity); }
@@ -84,6 +93,9 @@ class JoinerSecurity final : public nwk::NldeObserver {
   bool HasNextKey() const { return mHasNextKey; }
   // The current network key's sequence number (from its Transport-Key).
   uint8_t KeySequenceNumber() const { return mKeySequence; }
+  // The trust centre (the coordinator) that gave us the key; 0 before.
+  uint64_t TrustCentreIeee() const { return mTrustCentreIeee; }
+  uint16_t PanId() const { return mPanId; }
   mac::NetworkSecurityHook& Hook() { return mHook; }
   mac::MacSecurity& Security() { return mSecurity; }
   const JoinerCounters& Counters() const { return mCounters; }
@@ -93,6 +105,10 @@ class JoinerSecurity final : public nwk::NldeObserver {
 
  private:
   void HandleKeyTransport(uint16_t aSrc, Error aParsed, TransportKey& aKey);
+  // An unsecured frame from our (exempt) router parent while joining.
+  void HandleRelayedKeyTransport(uint16_t aSrc, ByteView aNsdu);
+  // The network key is ours: our parent and the trust centre are its peers.
+  void CompleteKeyInstall(TransportKey& aKey);
   // True if the frame was a rotation command (consumed).
   bool HandleRotationCommand(uint16_t aSrc, ByteView aNsdu);
 
@@ -103,6 +119,7 @@ class JoinerSecurity final : public nwk::NldeObserver {
   JoinerObserver* mObserver = nullptr;
   uint64_t mOwnIeee = 0;
   uint64_t mParentIeee = 0;
+  uint64_t mTrustCentreIeee = 0;
   uint16_t mParentShort = 0xffff;
   uint16_t mPanId = 0xffff;
   uint8_t mKeySequence = 0;

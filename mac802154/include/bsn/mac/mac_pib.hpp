@@ -64,6 +64,10 @@ struct MacPib {
   uint8_t responseWaitTime = 32;  // 2..64, aBaseSuperframeDuration units
   // Not in the PIB: this device is the PAN coordinator (MLME-START).
   bool panCoordinator = false;
+  // Not in the PIB: this device is a coordinator (MLME-START, the PAN
+  // coordinator or a router): it answers beacon requests and association
+  // requests and keeps an indirect queue for its devices (7.5.2.1.2, 7.5.3.1).
+  bool coordinator = false;
 
   // macMaxFrameTotalWaitTime (7.4.2, Table 86) in symbols, from the
   // current CSMA parameters.

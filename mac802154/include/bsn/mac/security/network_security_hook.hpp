@@ -9,7 +9,14 @@
 //    code; the peer ends when the node's first frame under the network key
 //    is accepted (it has installed the key the coordinator sent it).
 //  * Node: SetJoining(true) until it has the network key; its own secured
-//    frames then use its link key.
+//    frames then use its link key, but only toward the trust centre (the
+//    coordinator, short address 0x0000): a router parent holds neither its
+//    link key nor (for it) a key the node has, so frames to a router go
+//    unsecured and the router accepts them only as an exempt device's
+//    (802.15.4-2006 Table 92 Exempt, Table 93 DeviceOverrideSecurityMinimum).
+//  * Router: AddUnsecuredPeer(childExt) for a child joining through it;
+//    frames to it go unsecured (the network key it relays is APS-secured
+//    under the child's own key) until the child's first network-key frame.
 // The hook also remembers how the last accepted frame was secured, so the
 // layer above can insist that a key transport came under a link key.
 #pragma once
@@ -33,6 +40,8 @@ constexpr SecurityLevel kLinkKeySecurityLevel = SecurityLevel::kEncMic64;
 // Devices admitted at the same time (between association and their first
 // network-key frame): the key table's entries but the network key's.
 constexpr size_t kMaxLinkKeyPeers = kMaxKeyDescriptors - 1;
+// The trust centre's short address: the ZigBee coordinator (05-3474 3.6.1.1).
+constexpr ShortAddress kTrustCentreShortAddress = 0x0000;
 
 // How the last accepted incoming frame was secured.
 struct AcceptedFrameSecurity {
@@ -46,7 +55,8 @@ struct LinkKeyCounters {
   uint32_t txLinkKey = 0;          // Frames sent under a link key instead of the network key.
   uint32_t rxLinkKey = 0;          // Frames accepted under a link key.
   uint32_t peersCompleted = 0;     // Link-key peers that then used the network key.
-  uint32_t peersTableFull = 0;     // AddLinkKeyPeer with no free entry.
+  uint32_t peersTableFull = 0;     // AddLinkKeyPeer / AddUnsecuredPeer with no free entry.
+  uint32_t txUnsecuredJoining = 0; // Frames sent unsecured to or from a device joining through a router.
 };
 
 // Told of every frame the incoming procedure refused (the MAC drops it).
@@ -67,7 +77,20 @@ class NetworkSecurityHook final : public MacFrameSecurity {
   // Called again it updates the short address. kNoBufs: table full.
   [[nodiscard]] Error AddLinkKeyPeer(ExtendedAddress aExt, ShortAddress aShort = kShortAddressUseExtended);
   void RemoveLinkKeyPeer(ExtendedAddress aExt);
-  bool IsLinkKeyPeer(ExtendedAddress aExt) const { return FindPeer(aExt) != nullptr; }
+  bool IsLinkKeyPeer(ExtendedAddress aExt) const {
+    const Peer* peer = FindPeer(aExt);
+    return peer != nullptr && !peer->unsecured;
+  }
+
+  // Router side: frames to aExt (aShort once assigned) that would use the
+  // network key go unsecured, and aExt is made exempt in the device table
+  // (so its unsecured data requests pass a minimum that allows exempt
+  // devices). Both end with its first network-key frame. kNoBufs: full.
+  [[nodiscard]] Error AddUnsecuredPeer(ExtendedAddress aExt, ShortAddress aShort = kShortAddressUseExtended);
+  bool IsUnsecuredPeer(ExtendedAddress aExt) const {
+    const Peer* peer = FindPeer(aExt);
+    return peer != nullptr && peer->unsecured;
+  }
 
   // Node side: while joining, frames that would use the network key use
   // the link key with key source aOwnExt.
@@ -90,11 +113,13 @@ class NetworkSecurityHook final : public MacFrameSecurity {
  private:
   struct Peer {
     bool inUse = false;
+    bool unsecured = false;  // Joining through us: no key in common yet.
     ExtendedAddress ext = 0;
     ShortAddress shortAddress = kShortAddressUseExtended;
   };
   const Peer* FindPeer(ExtendedAddress aExt) const;
   Peer* FindPeer(const MacAddress& aAddress);
+  Error AddPeer(ExtendedAddress aExt, ShortAddress aShort, bool aUnsecured);
 
   MacSecurity& mSecurity;
   Peer mPeers[kMaxLinkKeyPeers];
@@ -122,5 +147,12 @@ class NetworkSecurityHook final : public MacFrameSecurity {
 // Forgets the link key of aJoinerExt (its slot zeroed, free for reuse).
 void RetireLinkKey(MacSecurity& aSecurity, ExtendedAddress aJoinerExt);
 bool HasLinkKey(MacSecurity& aSecurity, ExtendedAddress aJoinerExt);
+
+// Exempt devices (802.15.4-2006 Table 92) may send frames of aType (a
+// command: aCommand) unsecured (Table 93 DeviceOverrideSecurityMinimum on
+// that descriptor); nobody else gains anything. kNotFound: no descriptor.
+[[nodiscard]] Error AllowExemptDevices(MacSecurity& aSecurity, FrameType aType, CommandId aCommand);
+// Marks the device aExt exempt or not. kNotFound: not in the device table.
+Error SetDeviceExempt(MacSecurity& aSecurity, ExtendedAddress aExt, bool aExempt);
 
 }  // namespace bsn::mac

@@ -142,6 +142,7 @@ class SecurityTables {
   const DeviceDescriptor* GetDevice(uint8_t aHandle) const {
     return aHandle < mDeviceCount ? &mDevices[aHandle] : nullptr;
   }
+  SecurityLevelDescriptor* GetSecurityLevel(uint8_t aIndex) { return aIndex < mLevelCount ? &mLevels[aIndex] : nullptr; }
 
   // KeyDescriptor lookup procedure (7.5.8.2.5); nullptr: failed.
   KeyDescriptor* LookupKey(const KeyIdLookupDescriptor& aLookup);

@@ -1,0 +1,142 @@
+// Admission through a router under security (docs/security.md "Children
+// of a router"): the router reports a joining child to the coordinator
+// (Update-Device), the coordinator tunnels the child's Transport-Key to the
+// router APS-secured under the child's key-transport key, the router
+// relays it unsecured at the MAC, and the network key is never on air in
+// clear. A device the coordinator does not know is sent away; one with the
+// wrong install code never gets the key.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+#include "bsn/mac/frame.hpp"
+#include "fault_network.hpp"
+
+namespace bsn::faults {
+namespace {
+
+// Every frame on air, as sent.
+struct AirRecorder final : phy::MediumObserver {
+  void HandleTxStart(const phy::TxTrace& aTx) override {
+    if (aTx.isFrame) frames.emplace_back(aTx.psdu, aTx.psdu + aTx.length);
+  }
+  std::vector<std::vector<uint8_t>> frames;
+};
+
+struct AtRest final : node::TruthProvider {
+  node::TruthState GetTruth(TimeUs) const override { return {}; }
+};
+
+bool Contains(const std::vector<uint8_t>& aBytes, const uint8_t* aNeedle, size_t aLength) {
+  return std::search(aBytes.begin(), aBytes.end(), aNeedle, aNeedle + aLength) != aBytes.end();
+}
+
+FaultNetworkConfig TwoBehindTheRouter() {
+  FaultNetworkConfig config;
+  config.nodes = 4;
+  config.routerChildren = 2;
+  return config;
+}
+
+TEST(RouterAdmissionTest, ChildrenGetTheKeyThroughTheRouterNeverInClear) {
+  FaultNetwork network(TwoBehindTheRouter());
+  AirRecorder air;
+  network.Medium().AddObserver(&air);
+  ASSERT_TRUE(network.Start()) << network.JoinReport();
+  network.RunFor(2000000);
+  const uint64_t coordinatorIeee = network.Coordinator()->Mac().GetExtendedAddress();
+  const uint16_t router = network.Router()->ShortAddress();
+  std::vector<uint16_t> children;
+  for (size_t i = 0; i < network.NodeCount(); ++i) {
+    if (!network.IsRouterChild(i)) continue;
+    sim::NodeDevice& node = *network.Node(i);
+    children.push_back(node.ShortAddress());
+    EXPECT_EQ(node.Nlme().ParentAddress(), router) << "node " << i + 1;
+    EXPECT_TRUE(node.Security().HasNetworkKey()) << "node " << i + 1;
+    EXPECT_EQ(node.Security().Counters().keysInstalled, 1u) << "node " << i + 1;
+    EXPECT_EQ(node.Security().TrustCentreIeee(), coordinatorIeee) << "node " << i + 1;
+    EXPECT_GT(network.ReceivedCount(i), 50u) << "node " << i + 1;
+  }
+  const coordinator::RouterSecurityCounters& relay = network.Router()->ChildAdmission().Counters();
+  EXPECT_EQ(relay.updatesSent, 2u);
+  EXPECT_GE(relay.keysRelayed, 2u);
+  EXPECT_EQ(relay.tunnelsRefused, 0u);
+  const coordinator::CoordinatorSecurityCounters& tc = network.Coordinator()->Security()->Counters();
+  EXPECT_EQ(tc.updatesReceived, 2u);
+  EXPECT_GE(tc.remoteKeysSent, 2u);
+  EXPECT_EQ(tc.remoteJoinsCompleted, 2u);
+  EXPECT_EQ(tc.remoteJoinsRefused, 0u);
+  EXPECT_EQ(network.Coordinator()->Security()->PendingRemoteJoiners(), 0u);
+  // The coordinator's node table knows them by IEEE address (the host binds their streams to it).
+  for (size_t i = 0; i < network.NodeCount(); ++i) {
+    bool known = false;
+    for (const coordinator::NodeRecord& record : network.Coordinator()->App().Nodes()) {
+      known = known || (record.inUse && record.ieeeAddress == network.NodeIeee(i));
+    }
+    EXPECT_TRUE(known) << "node " << i + 1 << " not in the coordinator's node table";
+  }
+  // On air: the network key nowhere; the only unsecured data frames are
+  // the router's relayed Transport-Keys to its joining children.
+  size_t unsecuredData = 0;
+  for (const auto& psdu : air.frames) {
+    EXPECT_FALSE(Contains(psdu, network.NetworkKey(), 16));
+    mac::Frame frame;
+    if (mac::ParseFrame(ByteView(psdu.data(), psdu.size()), frame) != Error::kNone || !frame.IsData()) continue;
+    if (frame.securityEnabled) {
+      EXPECT_TRUE(mac::SecurityLevelAtLeast(frame.security.level, mac::SecurityLevel::kEncMic32));
+      continue;
+    }
+    ++unsecuredData;
+    EXPECT_EQ(frame.src.shortAddress, router);
+    EXPECT_NE(std::find(children.begin(), children.end(), frame.dst.shortAddress), children.end());
+  }
+  std::printf("router admission: %zu frames on air, %zu unsecured data frames (relayed keys), %u tunnels sent\n",
+              air.frames.size(), unsecuredData, tc.remoteKeysSent);
+  EXPECT_GE(unsecuredData, 2u);
+  EXPECT_LE(unsecuredData, relay.keysRelayed);
+}
+
+TEST(RouterAdmissionTest, UnknownDeviceIsSentAwayAndWrongInstallCodeGetsNoKey) {
+  FaultNetwork network(TwoBehindTheRouter());
+  ASSERT_TRUE(network.Start()) << network.JoinReport();
+  AtRest truth;
+  // Near the router: the coordinator permits no joins, so both try the router.
+  sim::NodeDeviceConfig unknown;
+  unknown.ieeeAddress = 0x00124b0000d00001ULL;  // never commissioned
+  unknown.streamId = 7000;
+  unknown.channelMask = 1u << 15;
+  sim::NodeDeviceConfig wrongCode = unknown;
+  wrongCode.ieeeAddress = 0x00124b0000d00002ULL;
+  wrongCode.streamId = 7100;
+  wrongCode.hasInstallCode = true;
+  sim::MakeSimulatedInstallCode(0x00124b0000d0ffffULL, wrongCode.installCode);  // another device's code
+  uint8_t code[coordinator::kInstallCodeLength];
+  sim::MakeSimulatedInstallCode(wrongCode.ieeeAddress, code);
+  ASSERT_EQ(network.Coordinator()->App().CommissionNode(wrongCode.ieeeAddress, ByteView(code, sizeof(code))),
+            Error::kNone);
+  sim::NodeDevice a(network.Scheduler(), network.Medium(), phy::Position{0.3, 0.05, 0.3}, truth, unknown);
+  sim::NodeDevice b(network.Scheduler(), network.Medium(), phy::Position{0.3, -0.05, 0.3}, truth, wrongCode);
+  ASSERT_EQ(a.Join(), Error::kNone);
+  network.RunFor(100000);
+  ASSERT_EQ(b.Join(), Error::kNone);
+  network.RunFor(3000000);
+  const coordinator::CoordinatorSecurityCounters& tc = network.Coordinator()->Security()->Counters();
+  EXPECT_GE(tc.remoteJoinsRefused, 1u);
+  EXPECT_GE(network.Router()->ChildAdmission().Counters().removals, 1u);
+  EXPECT_FALSE(a.Security().HasNetworkKey());
+  EXPECT_FALSE(a.IsJoined());  // told to leave by the router
+  EXPECT_FALSE(b.Security().HasNetworkKey());
+  EXPECT_GE(b.Security().Counters().keysRefused, 1u);  // its Transport-Key fails the APS MIC
+  EXPECT_EQ(a.App().GetCounters().samplesTaken, 0u);
+  EXPECT_EQ(b.App().GetCounters().samplesTaken, 0u);
+  std::printf("router admission refused: unknown device removed (%u Remove-Device), wrong install code: %u keys refused\n",
+              network.Router()->ChildAdmission().Counters().removals, b.Security().Counters().keysRefused);
+  // The network's own nodes are unaffected.
+  EXPECT_EQ(network.UnattributedSamples(), 0u);
+  for (size_t i = 0; i < network.NodeCount(); ++i) EXPECT_GT(network.ReceivedCount(i), 100u) << "node " << i + 1;
+}
+
+}  // namespace
+}  // namespace bsn::faults
