@@ -214,6 +214,44 @@ TEST(BsnStreamAir, OverflowingBatchSendsTheRemainderInSpareSlots) {
   for (uint8_t stream = 1; stream < 4; ++stream) ExpectContiguous(star.coordinator->Of(stream), 40);
 }
 
+TEST(BsnStreamAir, LostBatchGetsTheRetransmissionSlotBeforeABacklog) {
+  // One retransmission slot, three nodes that always flag frame pending (a
+  // backlog: their batches overflow the slot) and node 3 losing a batch now
+  // and then. The lost batch's oldest samples are already one BI old, a
+  // backlog's are the newest: the coordinator must give the slot to the
+  // lost batch, whatever its round-robin cursor says.
+  BsnScheduleConfig config;
+  config.retxSlots = 1;
+  StreamStar star(4, 100, config);
+  for (size_t i = 0; i < 3; ++i) star.nodes[i]->sampleOctets = 7;
+  const std::vector<uint8_t> lost{5, 9, 14, 20, 27};
+  std::map<uint8_t, int> dropped;
+  star.coordinator->drop = [&](const Frame& aFrame) {
+    if (aFrame.src.shortAddress != 0x0103) return false;
+    for (uint8_t sequence : lost) {
+      if (aFrame.sequence == sequence && dropped[sequence]++ == 0) return true;
+    }
+    return false;
+  };
+  ASSERT_EQ(star.Start(), Error::kNone);
+  star.scheduler.RunUntil(3 * kUsPerSecond);
+  const std::vector<Delivery> node3 = star.coordinator->Of(3);
+  ExpectContiguous(node3, 40);
+  EXPECT_TRUE(star.coordinator->lost.empty());
+  for (uint8_t sequence : lost) {
+    EXPECT_EQ(dropped[sequence], 2) << int(sequence);  // lost once, resent once
+    for (size_t i = 1; i < node3.size(); ++i) {
+      if (node3[i].sequence != sequence) continue;
+      // Resent in the next superframe's retransmission slot: less than two
+      // BIs after the batch before it (a later grant would add a BI).
+      EXPECT_LT(node3[i].time - node3[i - 1].time, 2 * kBi) << int(sequence);
+    }
+  }
+  // The backlogs did get the slot when no batch was lost (node 0 never:
+  // the slot lies right before its data slot, closer than its IFS).
+  EXPECT_GT(star.nodes[1]->device.Counters().spareBatches + star.nodes[2]->device.Counters().spareBatches, 10u);
+}
+
 std::vector<std::pair<uint8_t, uint8_t>> RunLossy(uint64_t aSeed) {
   StreamStar star(8, 100, BsnScheduleConfig{}, aSeed);
   star.medium.SetFrameErrorRate(0.05);

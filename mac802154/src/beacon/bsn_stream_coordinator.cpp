@@ -221,18 +221,23 @@ void BsnStreamCoordinator::FlushStale(TimeUs aNow) {
 
 void BsnStreamCoordinator::AssignRetransmissions(BsnSchedule& aNext) {
   for (uint8_t i = 0; i < aNext.retxSlots; ++i) aNext.retxOwner[i] = kBsnNoOwner;
-  // Candidates in two passes round robin from the cursor: first nodes whose
-  // data slot came up empty (their batch is surely still unacknowledged) or
-  // that flagged more pending (a backlog included), then second slots for
-  // those that flagged pending.
+  // Candidates in three passes round robin from the cursor: first nodes
+  // whose data slot came up empty (a lost batch: its oldest samples are
+  // already a BI old, so a later slot breaks the latency bound), then
+  // nodes that flagged more pending and had their data slot (a backlog or
+  // unacknowledged copies: their newest samples, or a next data slot, carry
+  // them in time), then second slots for those that flagged pending.
   uint8_t candidates[2 * kBsnMaxStreams];
   uint8_t count = 0;
-  for (int pass = 0; pass < 2; ++pass) {
+  for (int pass = 0; pass < 3; ++pass) {
     for (uint8_t k = 0; k < kBsnMaxStreams; ++k) {
       const uint8_t stream = static_cast<uint8_t>((mRetxCursor + k) % kBsnMaxStreams);
       if (!mPlan.IsAdmitted(stream) || !mStreams[stream].started) continue;
       const StreamState& state = mStreams[stream];
-      if (pass == 0 ? (!state.dataSeen || state.pending) : state.pending) candidates[count++] = stream;
+      const bool candidate = pass == 0   ? !state.dataSeen
+                             : pass == 1 ? state.dataSeen && state.pending
+                                         : state.pending;
+      if (candidate) candidates[count++] = stream;
     }
   }
   // With only aTurnaroundTime between slots a node must not own two
