@@ -1,13 +1,147 @@
-// The receive path, as named steps: parse (FCS and structure), promiscuous
-// hand-off, ACK matching, filtering (7.5.6.2), acknowledgment (7.5.6.4),
-// duplicate rejection, then dispatch by frame type.
+// The receive path, as named steps: the header pre-filter, parse (FCS and
+// structure), promiscuous hand-off, ACK matching, filtering (7.5.6.2),
+// acknowledgment (7.5.6.4), duplicate rejection, then dispatch by frame type.
 #include "bsn/mac/mac.hpp"
 
+#include "bsn/stack/byte_reader.hpp"
+#include "bsn/stack/crc16.hpp"
+
 namespace bsn::mac {
+
+namespace {
+
+// Frame control subfields the pre-filter reads (Figure 42).
+constexpr uint16_t kFcTypeMask = 0x0007;
+constexpr uint16_t kFcSecurity = 1u << 3;
+constexpr uint16_t kFcPending = 1u << 4;
+constexpr uint16_t kFcPanIdCompression = 1u << 6;
+constexpr uint8_t kReservedAddressMode = 1;
+
+// The MHR up to the destination address, read without decoding the frame.
+struct RxHeader {
+  FrameType type;
+  bool securityEnabled;
+  bool framePending;
+  FrameVersion version;
+  uint8_t sequence;
+  bool hasDstPanId;
+  PanId dstPanId;
+  MacAddress dst;
+  uint8_t headerLength;  // MHR octets before any auxiliary security header
+};
+
+uint16_t ReadLe16(const uint8_t* aBytes) { return static_cast<uint16_t>(aBytes[0] | (aBytes[1] << 8)); }
+
+// true only for the plain cases the pre-filter decides: a 2003/2006 data,
+// command or ACK frame with valid addressing modes and a whole MHR before
+// the FCS. Everything else (beacons, 2015 frames, reserved values, short
+// frames) is left to ParseFrame, which names the fault.
+bool PeekRxHeader(const phy::RxFrame& aRx, RxHeader& aHeader) {
+  if (aRx.length < kFrameControlLength + kSequenceLength + kFcsLength || aRx.length > kMaxPsduLength) return false;
+  const uint16_t fc = ReadLe16(aRx.psdu);
+  const uint8_t type = fc & kFcTypeMask;
+  const uint8_t version = (fc >> 12) & 0x3;
+  const uint8_t rawDstMode = (fc >> 10) & 0x3;
+  const uint8_t rawSrcMode = (fc >> 14) & 0x3;
+  if (type == static_cast<uint8_t>(FrameType::kBeacon) || type > static_cast<uint8_t>(FrameType::kCommand)) return false;
+  if (version > static_cast<uint8_t>(FrameVersion::k2006)) return false;
+  if (rawDstMode == kReservedAddressMode || rawSrcMode == kReservedAddressMode) return false;
+  const auto dstMode = static_cast<AddressMode>(rawDstMode);
+  const auto srcMode = static_cast<AddressMode>(rawSrcMode);
+  aHeader.type = static_cast<FrameType>(type);
+  aHeader.securityEnabled = fc & kFcSecurity;
+  aHeader.framePending = fc & kFcPending;
+  aHeader.version = static_cast<FrameVersion>(version);
+  aHeader.sequence = aRx.psdu[kFrameControlLength];
+  const PanIdPresence presence = LookupPanIdPresence(aHeader.version, dstMode, srcMode, fc & kFcPanIdCompression);
+  if (!presence.valid) return false;
+  const size_t headerLength = kFrameControlLength + kSequenceLength + (presence.dstPanId ? 2u : 0u) +
+                              AddressLength(dstMode) + (presence.srcPanId ? 2u : 0u) + AddressLength(srcMode);
+  if (headerLength + kFcsLength > aRx.length) return false;
+  aHeader.headerLength = static_cast<uint8_t>(headerLength);
+  aHeader.hasDstPanId = presence.dstPanId;
+  const uint8_t* field = aRx.psdu + kFrameControlLength + kSequenceLength;
+  aHeader.dstPanId = presence.dstPanId ? ReadLe16(field) : 0;
+  if (presence.dstPanId) field += 2;
+  aHeader.dst.mode = dstMode;
+  if (dstMode == AddressMode::kShort) aHeader.dst.shortAddress = ReadLe16(field);
+  if (dstMode == AddressMode::kExtended) {
+    ExtendedAddress address = 0;
+    for (int i = 7; i >= 0; --i) address = address << 8 | field[i];
+    aHeader.dst.extendedAddress = address;
+  }
+  return true;
+}
+
+// The radio's hardware check where it made one (phy::RxFcs), else ours.
+bool FcsOk(const phy::RxFrame& aRx) {
+  if (aRx.fcs != phy::RxFcs::kUnknown) return aRx.fcs == phy::RxFcs::kValid;
+  const size_t bodyLength = aRx.length - kFcsLength;
+  return Crc16Itu(aRx.psdu, bodyLength) == ReadLe16(aRx.psdu + bodyLength);
+}
+
+// Whether ParseFrame could still find a fault after the MHR of a frame with
+// a good FCS: never for an open data frame; for a secured one only in the
+// auxiliary security header or a MIC longer than what is left. Commands
+// (their fields) are not judged here.
+bool BodyCannotFault(const phy::RxFrame& aRx, const RxHeader& aHeader) {
+  if (aHeader.type != FrameType::kData) return false;
+  if (!aHeader.securityEnabled) return true;
+  if (aHeader.version == FrameVersion::k2003) return false;
+  ByteReader reader(aRx.psdu + aHeader.headerLength, aRx.length - kFcsLength - aHeader.headerLength);
+  SecurityHeader security;
+  if (ParseSecurityHeader(reader, security) != Error::kNone) return false;
+  return reader.Remaining() >= MicLength(security.level);
+}
+
+}  // namespace
+
+// Third-level filtering on the header octets alone, as a radio does before
+// it decodes anything (7.5.6.2): in a star every device hears every other
+// device's data frame and every ACK, and fully decoding each was about a
+// quarter of a simulation's instructions. Only the plain cases are decided
+// here, each counted exactly as the full path counts it (a bad FCS first,
+// then the ACK rule or filtering); frames for us, and everything in
+// promiscuous mode, during a scan or while tracking beacons, take the full
+// path. true: the frame was handled.
+bool Mac::PreFilterRx(const phy::RxFrame& aRx) {
+  if (mPib.promiscuousMode || mScanning || mTracker.IsTracking()) return false;
+  RxHeader header;
+  if (!PeekRxHeader(aRx, header)) return false;
+  if (header.type == FrameType::kAck) {
+    // An ACK is the 3-octet MHR and the FCS (Figure 53); anything else goes to the parser.
+    if (aRx.length != kAckPsduLength || header.securityEnabled || !header.dst.IsNone()) return false;
+    if (header.headerLength != kFrameControlLength + kSequenceLength) return false;
+    if (!FcsOk(aRx)) {
+      ++mCounters.rxFcsErrors;
+      return true;
+    }
+    ++mCounters.rxAcks;
+    if (mTxState == TxState::kWaitAck && header.sequence == mCurrent.sequence) {
+      FinishCurrent(Status::kSuccess, header.framePending);
+    }
+    return true;
+  }
+  if (header.dst.IsNone() || AcceptsDestination(header.hasDstPanId, header.dstPanId, header.dst)) return false;
+  if (!FcsOk(aRx)) {
+    ++mCounters.rxFcsErrors;
+    return true;
+  }
+  if (!BodyCannotFault(aRx, header)) return false;  // ParseFrame names the fault (or filters it)
+  ++mCounters.rxFiltered;
+  return true;
+}
 
 void Mac::HandleRxDone(const phy::RxFrame& aRx) {
   // Slot frames of a streaming schedule are its own (group ACK, no per-frame ACK).
   if (mScheduleClient != nullptr && mScheduleClient->HandleScheduleRxFrame(aRx)) return;
+  if (PreFilterRx(aRx)) return;
+  // ParseFrame reports a bad FCS before any structural fault: the radio's
+  // word spares it the CRC.
+  if (aRx.fcs == phy::RxFcs::kInvalid) {
+    ++mCounters.rxFcsErrors;
+    return;
+  }
   Frame frame;
   const Error error = ParseFrame(ByteView(aRx.psdu, aRx.length), frame);
   if (error == Error::kBadFcs) {
@@ -72,13 +206,16 @@ bool Mac::PassesFilter(const Frame& aFrame) const {
     // A beacon's source PAN must be ours unless we have none yet.
     return mPib.panId == kBroadcastPanId || aFrame.srcPanId == mPib.panId;
   }
-  if (aFrame.hasDstPanId && aFrame.dstPanId != kBroadcastPanId && aFrame.dstPanId != mPib.panId) return false;
-  if (aFrame.dst.IsShort()) {
-    return aFrame.dst.shortAddress == kBroadcastShortAddress || aFrame.dst.shortAddress == mPib.shortAddress;
-  }
-  if (aFrame.dst.IsExtended()) return aFrame.dst.extendedAddress == mExtendedAddress;
   // No destination: only a PAN coordinator accepts, from its own PAN.
-  return mPib.panCoordinator && aFrame.EffectiveSrcPanId() == mPib.panId;
+  if (aFrame.dst.IsNone()) return mPib.panCoordinator && aFrame.EffectiveSrcPanId() == mPib.panId;
+  return AcceptsDestination(aFrame.hasDstPanId, aFrame.dstPanId, aFrame.dst);
+}
+
+// The destination PAN and address rules of 7.5.6.2 (dst mode short or extended).
+bool Mac::AcceptsDestination(bool aHasDstPanId, PanId aDstPanId, const MacAddress& aDst) const {
+  if (aHasDstPanId && aDstPanId != kBroadcastPanId && aDstPanId != mPib.panId) return false;
+  if (aDst.IsShort()) return aDst.shortAddress == kBroadcastShortAddress || aDst.shortAddress == mPib.shortAddress;
+  return aDst.extendedAddress == mExtendedAddress;
 }
 
 // The ACK goes out from here: the radio starts it one aTurnaroundTime after

@@ -32,6 +32,8 @@ class Recorder : public RadioObserver {
     txAt.push_back(mScheduler.Now());
   }
   void HandleRxDone(const RxFrame& aFrame) override {
+    // The simulated radio checks the FCS as hardware does; the MAC takes its word.
+    EXPECT_EQ(aFrame.fcs, RawFrameFcsOk(aFrame.psdu, aFrame.length) ? RxFcs::kValid : RxFcs::kInvalid);
     frames.push_back(ReceivedFrame{std::vector<uint8_t>(aFrame.psdu, aFrame.psdu + aFrame.length), aFrame.rssiDbm,
                                    aFrame.lqi, aFrame.sfdTime, mScheduler.Now(), aFrame.channel});
   }

@@ -11,6 +11,7 @@
 
 #include "bsn/phy/error_model.hpp"
 #include "bsn/phy/lqi_mapping.hpp"
+#include "bsn/phy/raw_frame.hpp"
 #include "db_memo.hpp"
 #include "bsn/phy/sim_radio.hpp"
 #include "bsn/phy/wifi_interferer.hpp"
@@ -50,6 +51,7 @@ struct Medium::Signal {
   double powerDbm;
   TimeUs start;
   TimeUs end;
+  bool fcsValid;  // of the PSDU as sent: a receiver without bit errors reports the same
   uint8_t length;
   uint8_t psdu[kMaxPsduLength];
 };
@@ -69,6 +71,7 @@ struct Medium::Reception {
   TimeUs sfdTime = 0;
   int32_t bits = 0;
   uint16_t bitErrors = 0;
+  bool txFcsValid = false;  // Signal::fcsValid of the frame locked on
   int8_t rssiDbm = 0;
   uint8_t lqi = 0;
   uint8_t channel = 0;
@@ -442,6 +445,9 @@ uint32_t Medium::StartFrame(uint32_t aNode, uint8_t aChannel, double aPowerDbm, 
   signal.end = now + FrameAirtimeUs(aLength);
   signal.length = aLength;
   std::memcpy(signal.psdu, aPsdu, aLength);
+  // The receivers' hardware FCS check (RxFcs), made once per frame rather
+  // than at each receiver: most get it intact.
+  signal.fcsValid = RawFrameFcsOk(aPsdu, aLength);
   mSignals.push_back(signal);
   ++mCounters.framesSent;
 
@@ -507,6 +513,7 @@ void Medium::TryLock(uint32_t aNode, const Signal& aSignal) {
     rx.psduStart = aSignal.start + kShrPhrLength * kByteUs;
     rx.bits = 8 * aSignal.length;
     rx.bitErrors = 0;
+    rx.txFcsValid = aSignal.fcsValid;
     // RSSI as a real receiver measures it over the SHR: all energy in band.
     rx.rssiDbm = ClampDbmToInt8(mMemo->mwToDbm(signalMw + interferenceMw + noiseMw));
     rx.lqi = LqiFromSinrDb(sinrDb);
@@ -532,6 +539,7 @@ uint32_t Medium::StartBurst(uint32_t aNode, double aCentreMhz, double aBandwidth
   signal.powerDbm = aPowerDbm;
   signal.start = now;
   signal.end = aEnd;
+  signal.fcsValid = false;
   signal.length = 0;
   mSignals.push_back(signal);
   ++mCounters.bursts;
@@ -614,6 +622,8 @@ void Medium::EndSignal(uint32_t aSignalId) {
     frame.lqi = rx.lqi;
     frame.sfdTime = rx.sfdTime;
     frame.channel = rx.channel;
+    const bool fcsValid = rx.bitErrors == 0 ? rx.txFcsValid : RawFrameFcsOk(psdu, rx.length);
+    frame.fcs = fcsValid ? RxFcs::kValid : RxFcs::kInvalid;
     mNodes[node].radio->DeliverFrame(frame);
   }
   deliveries.clear();

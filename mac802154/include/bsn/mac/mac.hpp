@@ -238,7 +238,9 @@ class Mac final : public phy::RadioObserver,
   bool UnsecureRxFrame(const phy::RxFrame& aRx, uint8_t* aPlain, Frame& aFrame);
 
   // mac_rx.cpp
+  bool PreFilterRx(const phy::RxFrame& aRx);
   bool PassesFilter(const Frame& aFrame) const;
+  bool AcceptsDestination(bool aHasDstPanId, PanId aDstPanId, const MacAddress& aDst) const;
   void SendAck(const Frame& aFrame);
   void HandleBeaconFrame(const Frame& aFrame, const phy::RxFrame& aRx);
   void HandleDataFrame(const Frame& aFrame, const phy::RxFrame& aRx);

@@ -28,6 +28,14 @@ enum RadioCaps : uint32_t {
   kCapTxSecurity = 1u << 3,   // Applies CCM* in hardware.
 };
 
+// The FCS check as the radio reports it: most transceivers check the
+// CRC-16 in hardware and flag the frame (CC2420, AT86RF2xx, MC1322x).
+enum class RxFcs : uint8_t {
+  kUnknown,  // Not checked by the radio: the MAC computes it.
+  kValid,    // The last two octets are the CRC-16 of the others.
+  kInvalid,
+};
+
 struct RxFrame {
   const uint8_t* psdu;   // Whole PSDU as received, FCS included (it may be corrupt).
   uint8_t length;        // PSDU octets, 1..127.
@@ -35,6 +43,7 @@ struct RxFrame {
   uint8_t lqi;           // 0-255, monotone in SINR (mapping documented by the implementation).
   TimeUs sfdTime;        // Time the SFD ended (start of PHR), receiver's clock.
   uint8_t channel;
+  RxFcs fcs = RxFcs::kUnknown;
 };
 
 class RadioObserver {
