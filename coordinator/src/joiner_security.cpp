@@ -19,7 +19,9 @@ Error JoinerSecurity::InitWithInstallCode(uint64_t aOwnIeee, ByteView aInstallCo
   std::memset(linkKey, 0, sizeof(linkKey));
   BSN_RETURN_IF_ERROR(installed);
   // A router parent relays our key in an unsecured data frame (it is
-  // exempt from the minimum only while we join through it).
+  // exempt from the minimum while we join through it; the override ends
+  // with the joining phase, so a router never accepts its own joining
+  // children's data unsecured).
   BSN_RETURN_IF_ERROR(mac::AllowExemptDevices(mSecurity, mac::FrameType::kData, mac::CommandId::kDataRequest));
   mHook.SetJoining(true, aOwnIeee);
   return mSecurity.Restore();
@@ -118,6 +120,7 @@ void JoinerSecurity::CompleteKeyInstall(TransportKey& aKey) {
   ++mCounters.keysInstalled;
   const bool first = mHook.IsJoining();
   mHook.SetJoining(false, mOwnIeee);
+  IgnoreError(mac::AllowExemptDevices(mSecurity, mac::FrameType::kData, mac::CommandId::kDataRequest, false));
   if (first && mObserver != nullptr) mObserver->HandleNetworkKeyInstalled();
 }
 

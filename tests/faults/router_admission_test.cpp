@@ -11,7 +11,9 @@
 #include <cstdio>
 #include <vector>
 
+#include "../security_attacks/rogue_frames.hpp"
 #include "bsn/mac/frame.hpp"
+#include "bsn/phy/sim_radio.hpp"
 #include "fault_network.hpp"
 
 namespace bsn::faults {
@@ -136,6 +138,61 @@ TEST(RouterAdmissionTest, UnknownDeviceIsSentAwayAndWrongInstallCodeGetsNoKey) {
   // The network's own nodes are unaffected.
   EXPECT_EQ(network.UnattributedSamples(), 0u);
   for (size_t i = 0; i < network.NodeCount(); ++i) EXPECT_GT(network.ReceivedCount(i), 100u) << "node " << i + 1;
+}
+
+// An unsecured MAC data frame from aSource to aRouter carrying a BSN
+// orientation batch for the coordinator (what a joiner without the key, or
+// a forger using its address, would like relayed).
+std::vector<uint8_t> UnsecuredBatchVia(uint16_t aPan, uint16_t aSource, uint16_t aRouter, uint8_t aSequence) {
+  static constexpr uint8_t kMarker[] = {'N', 'O', '-', 'K', 'E', 'Y'};
+  const std::vector<uint8_t> nsdu = rogue::NwkBatchToCoordinator(aSource, aSequence, ByteView(kMarker, sizeof(kMarker)), 2);
+  return rogue::Written(rogue::DataFrame(aPan, aSource, aSequence, nsdu, aRouter));
+}
+
+// A child still joining through the router (here: one whose install code
+// is wrong, so it stays exempt there) is exempt for data requests only:
+// unsecured data from its address is refused at the router, never relayed.
+TEST(RouterAdmissionTest, JoiningChildsUnsecuredDataIsNeverRelayed) {
+  FaultNetwork network(TwoBehindTheRouter());
+  ASSERT_TRUE(network.Start()) << network.JoinReport();
+  AtRest truth;
+  sim::NodeDeviceConfig config;
+  config.ieeeAddress = 0x00124b0000d00003ULL;
+  config.streamId = 7200;
+  config.channelMask = 1u << 15;
+  config.hasInstallCode = true;
+  sim::MakeSimulatedInstallCode(0x00124b0000d0fffeULL, config.installCode);  // not the commissioned one
+  uint8_t code[coordinator::kInstallCodeLength];
+  sim::MakeSimulatedInstallCode(config.ieeeAddress, code);
+  ASSERT_EQ(network.Coordinator()->App().CommissionNode(config.ieeeAddress, ByteView(code, sizeof(code))),
+            Error::kNone);
+  sim::NodeDevice joiner(network.Scheduler(), network.Medium(), phy::Position{0.3, 0.0, 0.3}, truth, config);
+  ASSERT_EQ(joiner.Join(), Error::kNone);
+  ASSERT_GE(network.RunUntil([&] { return joiner.IsJoined(); }, 2000000), 0);
+  ASSERT_EQ(joiner.Nlme().ParentAddress(), network.Router()->ShortAddress());
+  phy::SimRadio rogue(network.Medium(), phy::Position{0.3, 0.1, 0.3});
+  ASSERT_EQ(rogue.SetChannel(15), Error::kNone);
+  const uint32_t refusedBefore = network.Router()->Security().Security().Counters().improperSecurityLevel;
+  constexpr int kFrames = 50;
+  int sent = 0;
+  for (int i = 0; i < kFrames; ++i) {
+    const auto psdu = UnsecuredBatchVia(network.Coordinator()->App().PanId(), joiner.ShortAddress(),
+                                        network.Router()->ShortAddress(), static_cast<uint8_t>(i));
+    sent += rogue.Transmit(psdu.data(), static_cast<uint8_t>(psdu.size())) == Error::kNone ? 1 : 0;
+    network.RunFor(20000);
+  }
+  network.RunFor(500000);
+  const uint32_t refused = network.Router()->Security().Security().Counters().improperSecurityLevel - refusedBefore;
+  std::printf("router admission: %d unsecured data frames as a joining child, %u refused at the router\n", sent,
+              refused);
+  // The rogue sends without CCA: some frames collide with the network's own.
+  EXPECT_GE(refused, static_cast<uint32_t>(sent) * 7 / 10);
+  EXPECT_FALSE(joiner.Security().HasNetworkKey());
+  for (const coordinator::NodeRecord& record : network.Coordinator()->App().Nodes()) {
+    if (record.inUse && record.ieeeAddress == config.ieeeAddress) EXPECT_EQ(record.framesReceived, 0u);
+    EXPECT_FALSE(record.inUse && record.shortAddress == joiner.ShortAddress() && record.framesReceived > 0);
+  }
+  EXPECT_EQ(network.UnattributedSamples(), 0u);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "bsn/nwk/aps_frame.hpp"
 #include "bsn/nwk/nwk_frame.hpp"
 #include "bsn/phy/pcap_sniffer.hpp"
+#include "rogue_frames.hpp"
 #include "secure_network.hpp"
 
 namespace bsn::security_test {
@@ -24,38 +25,11 @@ namespace {
 constexpr uint8_t kMarker[] = {'R', 'O', 'G', 'U', 'E', '-', 'D', 'A', 'T', 'A', '!', '!'};
 
 std::vector<uint8_t> RogueNwkPayload(uint16_t aSpoofedSource, uint8_t aSequence) {
-  uint8_t aps[64] = {};
-  ByteWriter apsWriter(aps, sizeof(aps));
-  nwk::ApsHeader header;
-  header.dstEndpoint = app::kCoordinatorEndpoint;
-  header.cluster = static_cast<uint16_t>(app::ClusterId::kOrientationBatch);
-  header.profile = app::kProfileId;
-  header.srcEndpoint = app::kNodeEndpoint;
-  header.counter = aSequence;
-  EXPECT_EQ(nwk::WriteApsFrame(header, ByteView(kMarker, sizeof(kMarker)), apsWriter), Error::kNone);
-  uint8_t nsdu[100] = {};
-  ByteWriter writer(nsdu, sizeof(nsdu));
-  nwk::NwkHeader nwkHeader;
-  nwkHeader.dst = 0x0000;
-  nwkHeader.src = aSpoofedSource;
-  nwkHeader.radius = 1;
-  nwkHeader.seq = aSequence;
-  EXPECT_EQ(nwk::WriteNwkFrame(nwkHeader, apsWriter.Written(), writer), Error::kNone);
-  return std::vector<uint8_t>(nsdu, nsdu + writer.Length());
+  return rogue::NwkBatchToCoordinator(aSpoofedSource, aSequence, ByteView(kMarker, sizeof(kMarker)));
 }
 
 mac::Frame RogueDataFrame(uint16_t aPan, uint16_t aSource, uint8_t aSequence, const std::vector<uint8_t>& aPayload) {
-  mac::Frame frame;
-  frame.type = static_cast<uint8_t>(mac::FrameType::kData);
-  frame.ackRequest = true;
-  frame.panIdCompression = true;
-  frame.sequence = aSequence;
-  frame.dstPanId = aPan;
-  frame.dst = mac::MacAddress::Short(0x0000);
-  frame.srcPanId = aPan;
-  frame.src = mac::MacAddress::Short(aSource);
-  frame.payload = ByteView(aPayload.data(), aPayload.size());
-  return frame;
+  return rogue::DataFrame(aPan, aSource, aSequence, aPayload);
 }
 
 // aFrame secured as the network would (ENC-MIC-32, the network key's id)
@@ -75,13 +49,7 @@ std::vector<uint8_t> SecuredAs(const uint8_t aKey[16], uint64_t aSource, uint32_
   return psdu;
 }
 
-std::vector<uint8_t> Written(const mac::Frame& aFrame) {
-  std::vector<uint8_t> psdu(127);
-  ByteWriter writer(psdu.data(), psdu.size());
-  EXPECT_EQ(mac::WriteFrame(aFrame, writer), Error::kNone);
-  psdu.resize(writer.Length());
-  return psdu;
-}
+using rogue::Written;
 
 // The legit nodes' secured data frames the rogue recorded (to the coordinator).
 std::vector<std::vector<uint8_t>> RecordedDataFrames(const Rogue& aRogue) {

@@ -189,14 +189,14 @@ bool HasLinkKey(MacSecurity& aSecurity, ExtendedAddress aJoinerExt) {
   return aSecurity.Tables().LookupKey(LinkKeyLookup(aJoinerExt)) != nullptr;
 }
 
-Error AllowExemptDevices(MacSecurity& aSecurity, FrameType aType, CommandId aCommand) {
+Error AllowExemptDevices(MacSecurity& aSecurity, FrameType aType, CommandId aCommand, bool aAllow) {
   SecurityTables& tables = aSecurity.Tables();
   for (uint8_t i = 0; i < tables.SecurityLevelCount(); ++i) {
     SecurityLevelDescriptor* level = tables.GetSecurityLevel(i);
     if (level->frameType != aType || (aType == FrameType::kCommand && level->commandFrameIdentifier != aCommand)) {
       continue;
     }
-    level->deviceOverrideSecurityMinimum = true;
+    level->deviceOverrideSecurityMinimum = aAllow;
     return Error::kNone;
   }
   return Error::kNotFound;

@@ -148,10 +148,12 @@ class NetworkSecurityHook final : public MacFrameSecurity {
 void RetireLinkKey(MacSecurity& aSecurity, ExtendedAddress aJoinerExt);
 bool HasLinkKey(MacSecurity& aSecurity, ExtendedAddress aJoinerExt);
 
-// Exempt devices (802.15.4-2006 Table 92) may send frames of aType (a
-// command: aCommand) unsecured (Table 93 DeviceOverrideSecurityMinimum on
-// that descriptor); nobody else gains anything. kNotFound: no descriptor.
-[[nodiscard]] Error AllowExemptDevices(MacSecurity& aSecurity, FrameType aType, CommandId aCommand);
+// Exempt devices (802.15.4-2006 Table 92) may (aAllow) or may not send
+// frames of aType (a command: aCommand) unsecured (Table 93
+// DeviceOverrideSecurityMinimum on that descriptor); nobody else gains
+// anything. kNotFound: no descriptor.
+[[nodiscard]] Error AllowExemptDevices(MacSecurity& aSecurity, FrameType aType, CommandId aCommand,
+                                       bool aAllow = true);
 // Marks the device aExt exempt or not. kNotFound: not in the device table.
 Error SetDeviceExempt(MacSecurity& aSecurity, ExtendedAddress aExt, bool aExempt);
 
