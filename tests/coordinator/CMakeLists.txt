@@ -14,3 +14,8 @@ bsn_add_test(key_transport_test
 bsn_add_test(key_rotation_frames_test
   SOURCES key_rotation_frames_test.cpp
   LIBS bsn_coordinator)
+
+# Admission through a router: Update-Device, Remove-Device, Tunnel layouts.
+bsn_add_test(trust_centre_frames_test
+  SOURCES trust_centre_frames_test.cpp
+  LIBS bsn_coordinator)
