@@ -277,8 +277,9 @@ Error CoordinatorSecurity::SendNextKey(uint64_t aIeee, uint16_t aShortAddress, n
   uint8_t nsdu[kSecuredTransportKeyFrameLength] = {};
   ByteWriter writer(nsdu, sizeof(nsdu));
   Error error = WriteSecuredKey(*entry, true, writer);
-  // Radius 1: the coordinator's own children.
-  if (error == Error::kNone) error = aNwk.SendNwkData(aShortAddress, writer.Written(), 1);
+  // The default radius: a router relays it to its children (under the
+  // current key at the MAC; the payload is theirs alone to read).
+  if (error == Error::kNone) error = aNwk.SendNwkData(aShortAddress, writer.Written(), 0);
   if (error == Error::kNone) {
     ++mCounters.nextKeysSent;
   } else {

@@ -1,6 +1,7 @@
 // RouterSecurity: a router's children admitted by the trust centre.
 #include "bsn/coordinator/router_security.hpp"
 
+#include "bsn/coordinator/key_rotation_frames.hpp"
 #include "bsn/coordinator/trust_centre_frames.hpp"
 #include "bsn/mac/security/network_security.hpp"
 
@@ -114,7 +115,20 @@ void RouterSecurity::HandleNwkData(uint16_t aSrc, uint16_t aDst, ByteView aNsdu,
     HandleRemoveDevice(aSrc, aNsdu);
     return;
   }
+  uint8_t sequence = 0;
+  // Our own JoinerSecurity switches next: the copies are queued (and
+  // secured) first.
+  if (ParseSwitchKeyFrame(aNsdu, sequence) == Error::kNone && FromTrustCentre(aSrc)) RelaySwitchKey(aNsdu);
   if (mNext != nullptr) mNext->HandleNwkData(aSrc, aDst, aNsdu, aLqi);
+}
+
+void RouterSecurity::RelaySwitchKey(ByteView aNsdu) {
+  const nwk::NeighborTable& neighbors = mNlme.Neighbors();
+  for (size_t i = 0; i < neighbors.Count(); ++i) {
+    const nwk::Neighbor& n = neighbors.At(i);
+    if (n.relationship != nwk::Relationship::kChild || mOwn.Hook().IsUnsecuredPeer(n.extendedAddress)) continue;
+    if (mNwk.SendNwkData(n.shortAddress, aNsdu, 1) == Error::kNone) ++mCounters.switchKeysRelayed;
+  }
 }
 
 }  // namespace bsn::coordinator

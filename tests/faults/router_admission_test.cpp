@@ -195,5 +195,33 @@ TEST(RouterAdmissionTest, JoiningChildsUnsecuredDataIsNeverRelayed) {
   EXPECT_EQ(network.UnattributedSamples(), 0u);
 }
 
+// A removal rotates the network key (docs/security.md "Key rotation"): the
+// router's children get the next key through the router (APS-secured for
+// each) and switch with the rest, so they keep streaming.
+TEST(RouterAdmissionTest, RouterChildrenFollowAKeyRotation) {
+  FaultNetwork network(TwoBehindTheRouter());
+  ASSERT_TRUE(network.Start()) << network.JoinReport();
+  network.RunFor(1000000);
+  network.Coordinator()->App().RemoveNode(network.NodeIeee(0));
+  network.RunFor(1000000);
+  std::vector<uint64_t> before;
+  for (size_t i = 0; i < network.NodeCount(); ++i) before.push_back(network.ReceivedCount(i));
+  network.RunFor(2000000);
+  EXPECT_EQ(network.Coordinator()->Security()->KeySequenceNumber(), 1u);
+  EXPECT_EQ(network.Router()->Security().KeySequenceNumber(), 1u);
+  EXPECT_GE(network.Router()->ChildAdmission().Counters().switchKeysRelayed, 2u);
+  for (size_t i = 1; i < network.NodeCount(); ++i) {
+    EXPECT_EQ(network.Node(i)->Security().KeySequenceNumber(), 1u) << "node " << i + 1;
+    // 2 s at 50 Hz under the new key: at least 90 % delivered.
+    EXPECT_GE(network.ReceivedCount(i) - before[i], 90u) << "node " << i + 1;
+  }
+  std::printf("router children and a rotation: key sequence %u at nodes 3/4 (%u at the router), %u Switch-Key copies "
+              "relayed, node 3/4 delivered %llu/%llu samples in the 2 s after\n",
+              network.Node(2)->Security().KeySequenceNumber(), network.Router()->Security().KeySequenceNumber(),
+              network.Router()->ChildAdmission().Counters().switchKeysRelayed,
+              static_cast<unsigned long long>(network.ReceivedCount(2) - before[2]),
+              static_cast<unsigned long long>(network.ReceivedCount(3) - before[3]));
+}
+
 }  // namespace
 }  // namespace bsn::faults

@@ -14,7 +14,11 @@
 //     MAC. We cannot read it; the child can, and nobody else can forge it;
 //  4. the child's first network-key frame ends its unsecured phase (the
 //     hook); a Remove-Device from the trust centre makes us tell the child
-//     to leave instead.
+//     to leave instead;
+//  5. key rotation: the trust centre's Switch-Key broadcast (radius 1)
+//     goes to each child of ours in a unicast copy queued before we switch
+//     ourselves, so it is still secured under the key they hold (their
+//     next key reached them through us, APS-secured for each).
 // Sits between the NWK and the router's own JoinerSecurity (NldeObserver).
 // Portable core: fixed tables, no heap.
 #pragma once
@@ -37,6 +41,7 @@ struct RouterSecurityCounters {
   uint32_t tunnelsRefused = 0;     // Tunnel commands not from the trust centre under the network key, or for no child of ours.
   uint32_t removals = 0;           // Remove-Device commands obeyed.
   uint32_t removalsRefused = 0;    // Remove-Device commands not from the trust centre, or for no child of ours.
+  uint32_t switchKeysRelayed = 0;  // Switch-Key copies handed to the NWK for our children.
 };
 
 class RouterSecurity final : public nwk::NldeObserver {
@@ -71,6 +76,7 @@ class RouterSecurity final : public nwk::NldeObserver {
   const nwk::Neighbor* FindChild(uint64_t aIeee) const;
   void HandleTunnel(uint16_t aSrc, ByteView aNsdu);
   void HandleRemoveDevice(uint16_t aSrc, ByteView aNsdu);
+  void RelaySwitchKey(ByteView aNsdu);
 
   JoinerSecurity& mOwn;
   nwk::NldeDataSink& mNwk;
