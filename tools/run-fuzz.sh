@@ -18,6 +18,7 @@ out=${BSN_FUZZ_OUT:-$build/fuzz-run}
 declare -A corpus=(
   [mac_frame_fuzz]=mac/corpus
   [mac_rx_fuzz]=mac/corpus
+  [mac_slot_batch_fuzz]=mac/slot_batch_corpus
   [mac_security_incoming_fuzz]=crypto/corpus
   [nwk_frame_fuzz]=nwk/corpus/nwk_frame
   [nwk_receive_fuzz]=nwk/corpus/nwk_frame

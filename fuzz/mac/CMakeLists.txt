@@ -10,3 +10,9 @@ target_link_options(mac_frame_fuzz PRIVATE -fsanitize=fuzzer)
 add_executable(mac_rx_fuzz mac_rx_fuzz.cpp)
 target_link_libraries(mac_rx_fuzz PRIVATE bsn_mac bsn_stack_sim bsn_warnings)
 target_link_options(mac_rx_fuzz PRIVATE -fsanitize=fuzzer)
+
+# The coordinator's slot-batch restorer (BSN schedule slot frames).
+#   build/fuzz/fuzz/mac/mac_slot_batch_fuzz fuzz/mac/slot_batch_corpus -max_total_time=60
+add_executable(mac_slot_batch_fuzz slot_batch_fuzz.cpp)
+target_link_libraries(mac_slot_batch_fuzz PRIVATE bsn_mac_beacon bsn_app_profile bsn_warnings)
+target_link_options(mac_slot_batch_fuzz PRIVATE -fsanitize=fuzzer)

@@ -15,6 +15,7 @@
 #include "bsn/app/slot_batch_writer.hpp"
 #include "bsn/mac/beacon/bsn_slot_batch.hpp"
 #include "bsn/stack/protobuf_wire.hpp"
+#include "bsn/stack/random.hpp"
 
 namespace bsn::mac::test {
 namespace {
@@ -202,6 +203,79 @@ TEST(BsnSlotBatch, MalformedSlotBatchesAreRefusedAndChangeNothing) {
   EXPECT_EQ(restorer.NextIndex(), 0u);
   EXPECT_EQ(restore(good.slot), Error::kNone);
   EXPECT_EQ(restorer.NextIndex(), 7u);
+}
+
+// Random streams: orientations wandering so that every component takes its
+// turn as the largest, flags changing now and then, batches of 1-12
+// samples written whole or cut to a random slot room, and now and then a
+// batch lost for good (the node carries the index next). Every batch the
+// coordinator restores is byte for byte the full message of the same
+// samples.
+TEST(BsnSlotBatch, RandomStreamsRebuildExactly) {
+  const uint32_t flagSets[] = {0, kCalibrated, kCalibrated | kDisturbed, kCalibrated | 4u, kDisturbed | 4u};
+  size_t restoredBatches = 0;
+  size_t cutBatches = 0;
+  size_t resyncs = 0;
+  uint32_t droppedSeen = 0;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    Rng rng(seed);
+    app::SlotBatchWriter writer;
+    BsnSlotBatchRestorer restorer;
+    restorer.Configure(kPeriodUs, kSample0Us);
+    float q[4] = {1, 0, 0, 0};
+    uint32_t next = rng.Uniform(100000);
+    uint32_t flags = kCalibrated;
+    for (int b = 0; b < 60; ++b) {
+      // The next samples: small steps, now and then a large turn.
+      std::vector<app::Quaternion> samples;
+      const uint32_t count = 1 + rng.Uniform(12);
+      for (uint32_t k = 0; k < count; ++k) {
+        const float step = rng.Bernoulli(0.05) ? 0.8f : 0.01f;
+        for (float& c : q) c += step * static_cast<float>(rng.NextGaussian());
+        samples.push_back(app::Quaternion{q[0], q[1], q[2], q[3]});
+      }
+      if (rng.Bernoulli(0.2)) flags = flagSets[rng.Uniform(5)];
+      const bool lostForGood = rng.Bernoulli(0.1);
+      const size_t room = rng.Bernoulli(0.5) ? 8 + rng.Uniform(40) : 90;
+      uint8_t slot[90];
+      size_t length = 0;
+      size_t taken = 0;
+      const Error written = writer.WriteSamples(samples.data(), samples.size(), next, flags,
+                                                MutableByteView(slot, room), length, taken);
+      if (written == Error::kNoBufs) continue;  // not even one sample fits that room
+      ASSERT_EQ(written, Error::kNone) << seed << " " << b;
+      ASSERT_LE(length, room);
+      ASSERT_GE(taken, 1u);
+      cutBatches += taken < samples.size() ? 1 : 0;
+      // The same samples with every field, as the node would send them outside the schedule.
+      app::DeltaBatchEncoder encoder;
+      encoder.Start(next, kPeriodUs, kSample0Us + next * kPeriodUs);
+      encoder.SetFlags(flags);
+      for (size_t k = 0; k < taken; ++k) ASSERT_EQ(encoder.Append(samples[k]), Error::kNone);
+      uint8_t full[app::kMaxAppPayload];
+      size_t fullLength = 0;
+      ASSERT_EQ(app::WriteMessage(encoder.GetBatch(), MutableByteView(full, sizeof(full)), fullLength), Error::kNone);
+      droppedSeen |= 1u << encoder.GetBatch().dropped_component;
+      next += static_cast<uint32_t>(taken);
+      if (lostForGood) {
+        // Never reaches the coordinator, which reports the gap; the node
+        // dropped it from its ring, so its next batch carries the index.
+        restorer.MarkLost();
+        writer.CarryIndexNext();
+        ++resyncs;
+        continue;
+      }
+      BsnSlotBatchHeader header;
+      EXPECT_EQ(Restore(restorer, std::vector<uint8_t>(slot, slot + length), header),
+                std::vector<uint8_t>(full, full + fullLength))
+          << seed << " " << b;
+      ++restoredBatches;
+    }
+  }
+  EXPECT_GT(restoredBatches, 900u);
+  EXPECT_GT(cutBatches, 50u);  // the overflow rule was exercised
+  EXPECT_GT(resyncs, 50u);
+  EXPECT_EQ(droppedSeen, 0xfu);  // every component was left out somewhere
 }
 
 TEST(SlotBatchWriter, WritesTheLongestPrefixThatFitsTheSlotAndKeepsTheRest) {
