@@ -88,6 +88,12 @@ std::vector<app::Quaternion> RecordSegment(const sim::BodyModel& aBody, sim::Seg
     seen = app.GetNextSampleIndex();
     const Eigen::Quaternionf q = app.GetFilter().GetQuaternion().normalized();
     samples.push_back(app::Quaternion{q.w(), q.x(), q.y(), q.z()});
+  }
+  return samples;
+}
+
+}  // namespace
+
 app::SlotBatchWriter SteadyStreamWriter(const app::Quaternion& aSample) {
   // In the middle of a stream: the previous batch (any samples) had the same
   // flags and the coordinator counts the index, so neither is sent.
@@ -102,12 +108,6 @@ app::SlotBatchWriter SteadyStreamWriter(const app::Quaternion& aSample) {
   return writer;
 }
 
-  }
-  return samples;
-}
-
-}  // namespace
-
 const char* TraceBodyName(TraceBody aBody) {
   return aBody == TraceBody::kLowerBody7 ? "lower-body-7" : "full-body-15";
 }
@@ -121,13 +121,13 @@ void BatchSizeTrace::Fill(size_t aSegment, size_t aStart, uint32_t aCount) const
   if (aSegment == mCachedSegment && aStart == mCachedStart) return;
   mCachedSegment = aSegment;
   mCachedStart = aStart;
-  const app::SlotBatchWriter writer = SteadyStreamWriter(samples[aStart % samples.size()]);
   const std::vector<app::Quaternion>& samples = mSamples[aSegment];
   // A streaming node's batch, written by its stream's SlotBatchWriter:
   // the CALIBRATED flag set, as after the node's start-up calibration.
   app::DeltaBatchEncoder encoder(kMaxTraceBatch);
   encoder.Start(0, 0, 0);
   encoder.SetFlags(bsn_OrientationFlag_ORIENTATION_FLAG_CALIBRATED);
+  const app::SlotBatchWriter writer = SteadyStreamWriter(samples[aStart % samples.size()]);
   mCached[0] = 0;
   bool refused = false;
   for (uint32_t n = 1; n <= kMaxTraceBatch; ++n) {
