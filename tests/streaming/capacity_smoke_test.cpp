@@ -56,6 +56,22 @@ TEST(CapacitySmoke, AdmissionCapsTheNodeCount) {
   EXPECT_FALSE(MeetsTarget(result));
 }
 
+// The 60 Hz target in the default (secured) configuration:
+// 32 nodes admitted and carried at 1 % frame error, the 33rd refused.
+TEST(CapacitySmoke, SecuredScheduleCarries32NodesAt60Hz) {
+  CapacityRun run = Point(32);
+  run.secured = true;
+  const CapacityRunResult result = RunCapacity(run);
+  EXPECT_TRUE(result.admitted) << result.admission;
+  EXPECT_EQ(result.samples, 32u * 120u);
+  EXPECT_EQ(result.securityFailures, 0u);
+  EXPECT_TRUE(MeetsTarget(result)) << result.deliveryRatio << " " << result.p99LatencyMs;
+  run.nodes = 33;
+  const CapacityRunResult more = RunCapacity(run);
+  EXPECT_FALSE(more.admitted);
+  EXPECT_EQ(more.admission, "superframe_full");
+}
+
 TEST(CapacitySmoke, NonbeaconPointRunsThroughTheMac) {
   CapacityRun run = Point(2, false);
   run.mode = StreamMacMode::kNonbeacon;
