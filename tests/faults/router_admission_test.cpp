@@ -12,7 +12,10 @@
 #include <vector>
 
 #include "../security_attacks/rogue_frames.hpp"
+#include "../security_attacks/tshark_pcap.hpp"
+#include "bsn/crypto/software_aes_engine.hpp"
 #include "bsn/mac/frame.hpp"
+#include "bsn/mac/security/frame_ccm.hpp"
 #include "bsn/phy/sim_radio.hpp"
 #include "fault_network.hpp"
 
@@ -193,6 +196,73 @@ TEST(RouterAdmissionTest, JoiningChildsUnsecuredDataIsNeverRelayed) {
     EXPECT_FALSE(record.inUse && record.shortAddress == joiner.ShortAddress() && record.framesReceived > 0);
   }
   EXPECT_EQ(network.UnattributedSamples(), 0u);
+}
+
+// Wireshark's ZigBee dissector reads our admission commands as the
+// standard's: the router's Update-Device and the coordinator's Tunnel
+// (decrypted with the network key, our procedure, and re-framed in clear),
+// and the relayed inner frame (unsecured at the MAC, as on air) as an
+// APS-secured command under a key-transport key from the coordinator.
+TEST(RouterAdmissionTest, TsharkReadsUpdateDeviceTunnelAndTheRelayedKey) {
+  if (!tshark::Available()) GTEST_SKIP() << "tshark not installed";
+  FaultNetwork network(TwoBehindTheRouter());
+  AirRecorder air;
+  network.Medium().AddObserver(&air);
+  ASSERT_TRUE(network.Start()) << network.JoinReport();
+  network.RunFor(500000);
+  crypto::SoftwareAesEngine aes;
+  const uint16_t router = network.Router()->ShortAddress();
+  const uint64_t coordinatorIeee = network.Coordinator()->Mac().GetExtendedAddress();
+  std::vector<std::vector<uint8_t>> frames;
+  for (const auto& psdu : air.frames) {
+    mac::Frame frame;
+    if (mac::ParseFrame(ByteView(psdu.data(), psdu.size()), frame) != Error::kNone || !frame.IsData() ||
+        !frame.src.IsShort() || !frame.dst.IsShort()) {
+      continue;
+    }
+    if (!frame.securityEnabled) {
+      frames.push_back(psdu);  // the router's relays
+      continue;
+    }
+    const bool up = frame.src.shortAddress == router && frame.dst.shortAddress == 0x0000;
+    const bool down = frame.src.shortAddress == 0x0000 && frame.dst.shortAddress == router;
+    if (!up && !down) continue;
+    std::vector<uint8_t> plain = psdu;
+    ASSERT_EQ(mac::ParseFrame(ByteView(plain.data(), plain.size()), frame), Error::kNone);
+    if (mac::UnsecureFrame(aes, network.NetworkKey(), up ? network.RouterIeee() : coordinatorIeee,
+                           MutableByteView(plain.data(), plain.size()), frame) != Error::kNone) {
+      continue;  // under the router's link key (its own admission)
+    }
+    frame.securityEnabled = false;
+    frame.mic = ByteView();
+    frames.push_back(rogue::Written(frame));
+  }
+  const std::string pcap = ::testing::TempDir() + "/bsn_router_admission.pcap";
+  tshark::WritePcap(pcap, frames);
+  const std::string json = tshark::Run(pcap, "");
+  ASSERT_NE(json.find("zbee_aps"), std::string::npos) << json.substr(0, 3000);
+  for (size_t i = 0; i < network.NodeCount(); ++i) {
+    if (!network.IsRouterChild(i)) continue;
+    uint8_t eui[8];
+    for (int k = 0; k < 8; ++k) eui[k] = static_cast<uint8_t>(network.NodeIeee(i) >> (8 * (7 - k)));
+    const std::string child = tshark::HexColons(eui, 8);
+    char address[8];
+    std::snprintf(address, sizeof(address), "0x%04x", network.Node(i)->ShortAddress());
+    EXPECT_TRUE(tshark::HasField(json, "zbee_aps.cmd.device", child)) << "no Update-Device for " << child;
+    EXPECT_TRUE(tshark::HasField(json, "zbee_aps.cmd.addr", address)) << "no Update-Device for " << address;
+    EXPECT_TRUE(tshark::HasField(json, "zbee_aps.cmd.dst", child)) << "no Tunnel for " << child;
+  }
+  EXPECT_TRUE(tshark::HasField(json, "zbee_aps.cmd.id", "0x06"));             // Update-Device
+  EXPECT_TRUE(tshark::HasField(json, "zbee_aps.cmd.update_status", "0x01"));  // standard device unsecured join
+  EXPECT_TRUE(tshark::HasField(json, "zbee_aps.cmd.id", "0x0e"));             // Tunnel
+  // The tunneled (and relayed) frame: APS-secured under a key-transport
+  // key (05-3474 Table 4-40 key identifier 0x02), extended nonce from the coordinator.
+  uint8_t tc[8];
+  for (int k = 0; k < 8; ++k) tc[k] = static_cast<uint8_t>(coordinatorIeee >> (8 * (7 - k)));
+  EXPECT_TRUE(tshark::HasField(json, "zbee.sec.key_id", "0x02"));
+  EXPECT_TRUE(tshark::HasField(json, "zbee.sec.src64", tshark::HexColons(tc, 8)));
+  EXPECT_EQ(json.find("zbee_aps.cmd.key\""), std::string::npos);  // the key itself nowhere readable
+  std::printf("tshark: %zu frames, Update-Device, Tunnel and the APS-secured relayed key dissected\n", frames.size());
 }
 
 // A removal rotates the network key (docs/security.md "Key rotation"): the

@@ -15,6 +15,7 @@
 #include "bsn/nwk/nwk_frame.hpp"
 #include "bsn/phy/pcap_sniffer.hpp"
 #include "rogue_frames.hpp"
+#include "tshark_pcap.hpp"
 #include "secure_network.hpp"
 
 namespace bsn::security_test {
@@ -122,15 +123,7 @@ TEST(SecureNetworkTest, CommissionedNodesJoinStreamAndTheKeyIsNeverOnAirInClear)
   EXPECT_FALSE(SecureNetwork::Contains(net.mSink.bytes, key, 16));  // Nor on the host link.
 }
 
-std::string HexColons(const uint8_t* aBytes, size_t aLength) {
-  std::string out;
-  char octet[4];
-  for (size_t i = 0; i < aLength; ++i) {
-    std::snprintf(octet, sizeof(octet), i ? ":%02x" : "%02x", aBytes[i]);
-    out += octet;
-  }
-  return out;
-}
+using tshark::HexColons;
 
 std::string Hex(const uint8_t* aBytes, size_t aLength) {
   std::string out;
@@ -142,31 +135,8 @@ std::string Hex(const uint8_t* aBytes, size_t aLength) {
   return out;
 }
 
-std::string RunTshark(const std::string& aPcap, const std::string& aOptions) {
-  const std::string command = "tshark -r " + aPcap + " " + aOptions + " -T json 2>/dev/null";
-  std::string out;
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[4096];
-  size_t n = 0;
-  while (pipe != nullptr && (n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) out.append(buffer, n);
-  if (pipe != nullptr) pclose(pipe);
-  return out;
-}
-
-void WritePcap(const std::string& aPath, const std::vector<std::vector<uint8_t>>& aFrames) {
-  FILE* file = std::fopen(aPath.c_str(), "wb");
-  ASSERT_NE(file, nullptr);
-  uint8_t header[24];
-  phy::WritePcapGlobalHeader(header, phy::PcapLinkType::kIeee802154WithFcs);
-  std::fwrite(header, 1, sizeof(header), file);
-  uint32_t second = 1;
-  for (const auto& frame : aFrames) {
-    const uint32_t record[4] = {second++, 0, static_cast<uint32_t>(frame.size()), static_cast<uint32_t>(frame.size())};
-    std::fwrite(record, 1, sizeof(record), file);  // Little-endian host, as the global header's magic says.
-    std::fwrite(frame.data(), 1, frame.size(), file);
-  }
-  std::fclose(file);
-}
+std::string RunTshark(const std::string& aPcap, const std::string& aOptions) { return tshark::Run(aPcap, aOptions); }
+using tshark::WritePcap;
 
 // The key transport, decrypted with the node's link key (our procedure)
 // and re-framed in clear: Wireshark's ZigBee dissector reads
