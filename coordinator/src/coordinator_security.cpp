@@ -128,8 +128,19 @@ void CoordinatorSecurity::ResendPendingKeys(nwk::NldeDataSink& aNwk) {
   for (const LinkKeyUse& use : mLinkKeyInUse) {
     if (use.ieee != 0 && use.shortAddress != 0xffff) SendKey(use, aNwk);
   }
-  for (const RemoteJoiner& joiner : mRemoteJoiners) {
-    if (joiner.ieee != 0) SendTunnelledKey(joiner, aNwk);
+  for (RemoteJoiner& joiner : mRemoteJoiners) {
+    if (joiner.ieee == 0) continue;
+    if (joiner.keysSent >= kMaxRemoteKeySends) {
+      // Its router sends it away (and forgets its exemption); the
+      // application drops its row (node_left).
+      SendRemoveDevice(joiner.ieee, joiner.parent, aNwk);
+      const uint16_t address = joiner.shortAddress;
+      joiner = RemoteJoiner{};
+      if (mApp != nullptr) mApp->HandleChildLeft(address);
+      ++mCounters.remoteJoinsExpired;
+      continue;
+    }
+    SendTunnelledKey(joiner, aNwk);
   }
 }
 
@@ -170,11 +181,7 @@ void CoordinatorSecurity::HandleUpdateDevice(uint16_t aRouter, ByteView aNsdu) {
   }
   ++mCounters.updatesReceived;
   if (FindCommissioned(update.deviceIeee) == nullptr) {
-    uint8_t nsdu[kRemoveDeviceFrameLength] = {};
-    ByteWriter writer(nsdu, sizeof(nsdu));
-    if (WriteRemoveDeviceFrame(update.deviceIeee, mApsCounter++, writer) == Error::kNone) {
-      IgnoreError(mNwk->SendNwkData(aRouter, writer.Written(), 0));
-    }
+    SendRemoveDevice(update.deviceIeee, aRouter, *mNwk);
     ++mCounters.remoteJoinsRefused;
     return;
   }
@@ -194,11 +201,20 @@ void CoordinatorSecurity::HandleUpdateDevice(uint16_t aRouter, ByteView aNsdu) {
   // The application first: it reports the node (HandleChildJoined, which
   // also ends any direct-child state of the device here).
   if (mApp != nullptr) mApp->HandleChildJoined(update.deviceShort, update.deviceIeee);
-  *slot = RemoteJoiner{update.deviceIeee, update.deviceShort, aRouter};
+  *slot = RemoteJoiner{update.deviceIeee, update.deviceShort, aRouter, 0};
   SendTunnelledKey(*slot, *mNwk);
 }
 
-void CoordinatorSecurity::SendTunnelledKey(const RemoteJoiner& aJoiner, nwk::NldeDataSink& aNwk) {
+void CoordinatorSecurity::SendRemoveDevice(uint64_t aIeee, uint16_t aRouter, nwk::NldeDataSink& aNwk) {
+  uint8_t nsdu[kRemoveDeviceFrameLength] = {};
+  ByteWriter writer(nsdu, sizeof(nsdu));
+  if (WriteRemoveDeviceFrame(aIeee, mApsCounter++, writer) == Error::kNone) {
+    IgnoreError(aNwk.SendNwkData(aRouter, writer.Written(), 0));
+  }
+}
+
+void CoordinatorSecurity::SendTunnelledKey(RemoteJoiner& aJoiner, nwk::NldeDataSink& aNwk) {
+  ++aJoiner.keysSent;
   const Commissioned* entry = FindCommissioned(aJoiner.ieee);
   uint8_t inner[kSecuredTransportKeyFrameLength] = {};
   uint8_t nsdu[kTunnelledTransportKeyFrameLength] = {};

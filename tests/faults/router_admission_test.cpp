@@ -136,6 +136,17 @@ TEST(RouterAdmissionTest, UnknownDeviceIsSentAwayAndWrongInstallCodeGetsNoKey) {
   EXPECT_GE(b.Security().Counters().keysRefused, 1u);  // its Transport-Key fails the APS MIC
   EXPECT_EQ(a.App().GetCounters().samplesTaken, 0u);
   EXPECT_EQ(b.App().GetCounters().samplesTaken, 0u);
+  // The coordinator gives the device with the wrong code up after
+  // kMaxRemoteKeySends tunneled keys (one per second), freeing its slot.
+  network.RunFor(8000000);
+  EXPECT_EQ(network.Coordinator()->Security()->PendingRemoteJoiners(), 0u);
+  EXPECT_EQ(tc.remoteJoinsExpired, 1u);
+  EXPECT_EQ(b.Security().Counters().keysRefused, coordinator::kMaxRemoteKeySends);
+  EXPECT_FALSE(b.IsJoined());  // and had its router send it away
+  for (const coordinator::NodeRecord& record : network.Coordinator()->App().Nodes()) {
+    EXPECT_FALSE(record.inUse && record.ieeeAddress == wrongCode.ieeeAddress) << "its node-table row is kept";
+  }
+  EXPECT_GE(network.Router()->ChildAdmission().Counters().removals, 2u);
   std::printf("router admission refused: unknown device removed (%u Remove-Device), wrong install code: %u keys refused\n",
               network.Router()->ChildAdmission().Counters().removals, b.Security().Counters().keysRefused);
   // The network's own nodes are unaffected.

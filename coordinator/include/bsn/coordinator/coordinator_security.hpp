@@ -48,6 +48,11 @@ namespace bsn::coordinator {
 constexpr size_t kMaxCommissionedNodes = 32;
 // Devices joining through routers at once (until their first frame).
 constexpr size_t kMaxRemoteJoiners = 8;
+// Tunneled Transport-Keys per such device (the first and the periodic
+// resends, one per status interval) before it is given up: one that never
+// verifies its key (wrong install code) or whose router is gone must not
+// hold a slot, and keep the NWK busy, for ever.
+constexpr uint8_t kMaxRemoteKeySends = 8;
 
 struct CoordinatorSecurityCounters {
   uint32_t commissioned = 0;          // Install codes accepted.
@@ -68,6 +73,7 @@ struct CoordinatorSecurityCounters {
   uint32_t remoteJoinsRefused = 0;    // Devices of a router that were not commissioned: Remove-Device sent.
   uint32_t remoteJoinsCompleted = 0;  // Devices of a router whose first frame arrived (they hold the key).
   uint32_t securedRejoins = 0;        // Rejoins under the network key admitted without a link-key phase.
+  uint32_t remoteJoinsExpired = 0;    // Devices of a router given up after kMaxRemoteKeySends keys without a frame (then removed).
 };
 
 // Where new network keys come from: firmware passes its true random
@@ -174,6 +180,7 @@ class CoordinatorSecurity final : public nwk::NldeObserver {
     uint64_t ieee = 0;  // 0: free.
     uint16_t shortAddress = 0xffff;
     uint16_t parent = 0xffff;
+    uint8_t keysSent = 0;
   };
   const Commissioned* FindCommissioned(uint64_t aIeee) const;
   void SendKey(const LinkKeyUse& aUse, nwk::NldeDataSink& aNwk);
@@ -182,7 +189,9 @@ class CoordinatorSecurity final : public nwk::NldeObserver {
   // aIeee under the key-transport key of its install code, into aWriter.
   Error WriteSecuredKey(const Commissioned& aEntry, bool aNext, ByteWriter& aWriter);
   void HandleUpdateDevice(uint16_t aRouter, ByteView aNsdu);
-  void SendTunnelledKey(const RemoteJoiner& aJoiner, nwk::NldeDataSink& aNwk);
+  void SendTunnelledKey(RemoteJoiner& aJoiner, nwk::NldeDataSink& aNwk);
+  // Remove-Device: aRouter tells its child aIeee to leave.
+  void SendRemoveDevice(uint64_t aIeee, uint16_t aRouter, nwk::NldeDataSink& aNwk);
   void CompleteRemoteJoiner(uint16_t aShortAddress);
 
   crypto::AesEngine& mAes;
