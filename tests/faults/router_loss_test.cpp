@@ -181,5 +181,30 @@ TEST(RouterLossTest, InClearTheChildrenRejoinTheCoordinatorToo) {
   ExpectRouterLossHandled(network, "in clear");
 }
 
+// Same seed, same run: the router, its children's joins through it and
+// their rejoins after its loss come out identical, sample for sample.
+TEST(RouterLossTest, SameSeedSameRun) {
+  std::vector<std::vector<HostSample>> runs[2];
+  TimeUs back[2] = {-1, -1};
+  for (int run = 0; run < 2; ++run) {
+    FaultNetwork network(RouterConfig(true));
+    ASSERT_TRUE(network.Start()) << network.JoinReport();
+    back[run] = LoseTheRouter(network).backUs;
+    network.RunFor(500000);
+    for (size_t i = 0; i < network.NodeCount(); ++i) runs[run].push_back(network.Samples(i));
+  }
+  EXPECT_EQ(back[0], back[1]);
+  ASSERT_EQ(runs[0].size(), runs[1].size());
+  for (size_t i = 0; i < runs[0].size(); ++i) {
+    ASSERT_EQ(runs[0][i].size(), runs[1][i].size()) << "node " << i + 1;
+    for (size_t k = 0; k < runs[0][i].size(); ++k) {
+      const HostSample& a = runs[0][i][k];
+      const HostSample& b = runs[1][i][k];
+      ASSERT_TRUE(a.index == b.index && a.networkTimeUs == b.networkTimeUs && a.lost == b.lost)
+          << "node " << i + 1 << " sample " << k;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace bsn::faults
