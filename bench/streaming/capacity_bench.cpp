@@ -524,10 +524,29 @@ struct GtsCoordinatorNode : phy::RadioObserver {
     beacons.SetBeaconContent(&manager);
     manager.SetPermit(true);
   }
-  void HandleTxDone(Error aStatus, TimeUs aSfdTime) override { (void)beacons.HandleTxDone(aStatus, aSfdTime); }
+  void HandleTxDone(Error aStatus, TimeUs aSfdTime) override {
+    if (ackInFlight) {
+      ackInFlight = false;
+      return;
+    }
+    (void)beacons.HandleTxDone(aStatus, aSfdTime);
+  }
   void HandleRxDone(const phy::RxFrame& aFrame) override {
     Frame frame;
-    if (ParseFrame(ByteView(aFrame.psdu, aFrame.length), frame) != Error::kNone || !frame.src.IsShort()) return;
+    if (ParseFrame(ByteView(aFrame.psdu, aFrame.length), frame) != Error::kNone || !frame.fcsOk ||
+        aFrame.fcs == phy::RxFcs::kInvalid || !frame.src.IsShort()) {
+      return;
+    }
+    // The ACK aTurnaroundTime after the frame (the CFP's rule, 7.5.6.4.2;
+    // the radio adds the turnaround). A resend whose ACK was lost is acked
+    // again and counted once (Tally drops duplicates).
+    if (frame.ackRequest) {
+      ByteWriter writer(ack, sizeof(ack));
+      if (WriteAck(frame.sequence, false, writer) == Error::kNone &&
+          radio.Transmit(ack, static_cast<uint8_t>(writer.Length())) == Error::kNone) {
+        ackInFlight = true;
+      }
+    }
     if (frame.IsData()) {
       manager.NoteUsed(frame.src.shortAddress, false);
       tally.Deliver(frame.payload, scheduler.Now());
@@ -543,6 +562,8 @@ struct GtsCoordinatorNode : phy::RadioObserver {
   BeaconTransmitter beacons;
   GtsManager manager;
   Tally& tally;
+  uint8_t ack[kAckPsduLength];
+  bool ackInFlight = false;
 };
 
 struct GtsDeviceNode : phy::RadioObserver, BeaconTrackerObserver, SlottedCsmaObserver, GtsDeviceObserver {
@@ -566,7 +587,10 @@ struct GtsDeviceNode : phy::RadioObserver, BeaconTrackerObserver, SlottedCsmaObs
     csma.HandleTxDone(aStatus, aSfdTime);
     gts.HandleTxDone(aStatus, aSfdTime);
   }
-  void HandleRxDone(const phy::RxFrame& aFrame) override { (void)tracker.HandleRxFrame(aFrame); }
+  void HandleRxDone(const phy::RxFrame& aFrame) override {
+    gts.HandleRxFrame(aFrame);
+    (void)tracker.HandleRxFrame(aFrame);
+  }
   void HandleCcaDone(bool aClear) override { csma.HandleCcaDone(aClear); }
   void HandleEnergyDetectDone(int8_t) override {}
   void HandleBeaconNotify(const TrackedBeacon& aBeacon) override {
@@ -597,30 +621,44 @@ struct GtsDeviceNode : phy::RadioObserver, BeaconTrackerObserver, SlottedCsmaObs
   }
   void HandleGtsDeallocated(bool) override { granted = false; requested = false; }
   ShortAddress Address() const { return static_cast<ShortAddress>(0x0100 + index); }
-  // The samples since the last batch go out in this superframe's GTS
-  // (no ACK: the GTS pieces have no acknowledgment or retransmission yet).
+  // The samples since the last batch go out in this superframe's GTS, with
+  // an ACK request: GtsDevice resends in the GTS while it fits, a batch it
+  // could not finish waits in its queue for the next GTS.
   void QueueBatch(TimeUs aNow) {
     const uint32_t upTo = clock.CountAt(aNow);
-    if (upTo <= next) return;
-    if (upTo - next > maxPerBatch) next = upTo - maxPerBatch;  // before the GTS: not offered
-    uint8_t msdu[kBsnMaxMsdu];
-    const uint8_t length = WriteBatchMsdu(run.size, index, next, upTo - next, run.secured ? kSecurityOctets : 0, msdu,
-                                          sizeof(msdu));
-    if (length == 0) return;
-    next = upTo;
-    Frame frame;
-    frame.type = static_cast<uint8_t>(FrameType::kData);
-    frame.sequence = sequence++;
-    frame.panIdCompression = true;
-    frame.dstPanId = kPan;
-    frame.dst = MacAddress::Short(0x0000);
-    frame.srcPanId = kPan;
-    frame.src = MacAddress::Short(Address());
-    frame.payload = ByteView(msdu, length);
-    uint8_t psdu[phy::kMaxPsduLength];
-    ByteWriter writer(psdu, sizeof(psdu));
-    if (WriteFrame(frame, writer) == Error::kNone) IgnoreError(gts.Queue(psdu, static_cast<uint8_t>(writer.Length())));
+    // The first batch holds at most one interval: older samples were taken
+    // before the node had a GTS and are not offered.
+    if (!started && upTo > next + maxPerBatch) next = upTo - maxPerBatch;
+    started = true;
+    // After a missed beacon (no GTS, no close) two intervals wait: one
+    // frame each, the older first.
+    while (next < upTo) {
+      const uint32_t count = std::min(upTo - next, maxPerBatch);
+      uint8_t msdu[kBsnMaxMsdu];
+      const uint8_t length =
+          WriteBatchMsdu(run.size, index, next, count, run.secured ? kSecurityOctets : 0, msdu, sizeof(msdu));
+      if (length == 0) return;
+      Frame frame;
+      frame.type = static_cast<uint8_t>(FrameType::kData);
+      frame.sequence = sequence;
+      frame.ackRequest = true;
+      frame.panIdCompression = true;
+      frame.dstPanId = kPan;
+      frame.dst = MacAddress::Short(0x0000);
+      frame.srcPanId = kPan;
+      frame.src = MacAddress::Short(Address());
+      frame.payload = ByteView(msdu, length);
+      uint8_t psdu[phy::kMaxPsduLength];
+      ByteWriter writer(psdu, sizeof(psdu));
+      if (WriteFrame(frame, writer) != Error::kNone ||
+          gts.Queue(psdu, static_cast<uint8_t>(writer.Length())) != Error::kNone) {
+        return;  // queue full: the samples wait for the next close
+      }
+      ++sequence;
+      next += count;
+    }
   }
+
 
   phy::SimRadio radio;
   BeaconTracker tracker;
@@ -635,6 +673,7 @@ struct GtsDeviceNode : phy::RadioObserver, BeaconTrackerObserver, SlottedCsmaObs
   uint32_t maxPerBatch;
   bool requested = false;
   bool granted = false;
+  bool started = false;
   uint32_t next = 0;
   uint8_t sequence = 0;
 };
@@ -643,11 +682,13 @@ CapacityRunResult RunGts(const CapacityRun& aRun) {
   CapacityRunResult result;
   RunBase base(aRun);
   const SuperframeTiming timing(kGtsOrder, kGtsOrder);
-  // Slots for one interval's batch: frame (11-octet MHR + FCS with a
-  // destination) + LIFS must end inside the GTS.
+  // Slots for one interval's batch and one resend: frame (11-octet MHR +
+  // FCS with a destination), macAckWaitDuration, the frame again, its ACK
+  // aTurnaroundTime later (11 octets on air) and LIFS inside the GTS.
   const uint32_t samples = static_cast<uint32_t>((static_cast<uint64_t>(aRun.rateHz) * timing.BeaconIntervalUs() + kUsPerSecond - 1) / kUsPerSecond);
   const uint32_t mpdu = BatchOctets(aRun.size, samples) + (aRun.secured ? kSecurityOctets : 0) + 11;
-  const TimeUs need = static_cast<TimeUs>(6 + mpdu) * 32 + 640;
+  const TimeUs frameUs = static_cast<TimeUs>(6 + mpdu) * 32;
+  const TimeUs need = 2 * frameUs + kAckWaitUs + 192 + phy::FrameAirtimeUs(kAckPsduLength) + 640;
   const uint8_t slots = static_cast<uint8_t>((need + timing.SlotDurationUs() - 1) / timing.SlotDurationUs());
   GtsCoordinatorNode coordinator(base.scheduler, base.medium, base.tally);
   std::vector<uint32_t> ids{coordinator.radio.NodeId()};
@@ -671,6 +712,7 @@ CapacityRunResult RunGts(const CapacityRun& aRun) {
   base.scheduler.RunUntil(base.end);
   result.admission = "granted";
   for (auto& device : devices) {
+    result.retransmissions += device->gts.Counters().retries;
     if (!device->granted) {
       result.admitted = false;
       result.admission = "gts_denied";
@@ -850,8 +892,9 @@ void PrintAssumptions(const CapacityBenchOptions& aOptions, std::ostream& aOut) 
                 "#   slots 2 (1 %% frame error) or 4 (5 %%), guard %lld us + slot gap (LIFS 640 us, the standard IFS, or\n"
                 "#   aTurnaroundTime 192 us: a receiver that empties its buffer in time) per slot, one data slot per node per BI,\n"
                 "#   group ACK in the next beacon, ring of %u batches; node count capped by admission control.\n"
-                "#   gts: BO = SO = 2, one transmit GTS per node by GTS request (<= 7), the interval's batch in it, no ACK\n"
-                "#   (the GTS pieces have none yet). max_nodes 0: the figures are those of the 1-node run.\n",
+                "#   gts: BO = SO = 2, one transmit GTS per node by GTS request (<= 7) sized for the interval's batch and one\n"
+                "#   resend, ACK requested (macMaxFrameRetries 3, resent in the GTS while the transaction fits, else in the\n"
+                "#   next). max_nodes 0: the figures are those of the 1-node run.\n",
                 static_cast<unsigned long long>(aOptions.seed), SizeSource(size).c_str(), kBsnSecurityOverhead, 2.0, aOptions.seconds, config.finalCapSlot,
                 static_cast<long long>(config.guardUs), kBsnRingDepth);
   aOut << line;

@@ -1,8 +1,9 @@
 // A beacon-enabled star over the simulated Medium: a coordinator sending
-// beacons (and ACK-less reception of data) and devices that track the
-// beacon and send in the CAP with slotted CSMA-CA.
+// beacons (receiving data without ACKs unless a test turns them on) and
+// devices that track the beacon and send in the CAP with slotted CSMA-CA.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -31,10 +32,25 @@ struct CoordinatorNode : phy::RadioObserver {
     (void)radio.SetChannel(kChannel);
     (void)radio.Receive();
   }
-  void HandleTxDone(Error aStatus, TimeUs aSfdTime) override { (void)beacons.HandleTxDone(aStatus, aSfdTime); }
+  void HandleTxDone(Error aStatus, TimeUs aSfdTime) override {
+    if (ackInFlight) {
+      ackInFlight = false;
+      return;
+    }
+    (void)beacons.HandleTxDone(aStatus, aSfdTime);
+  }
   void HandleRxDone(const phy::RxFrame& aFrame) override {
     Frame frame;
     if (ParseFrame(ByteView(aFrame.psdu, aFrame.length), frame) != Error::kNone) return;
+    if (deafTo && frame.IsData() && deafTo(frame.sequence)) return;  // as if the frame were lost
+    if (sendAcks && frame.ackRequest && frame.fcsOk) {
+      // aTurnaroundTime after the frame (the radio adds it), 7.5.6.4.2.
+      ByteWriter writer(ack, sizeof(ack));
+      if (WriteAck(frame.sequence, false, writer) == Error::kNone &&
+          radio.Transmit(ack, static_cast<uint8_t>(writer.Length())) == Error::kNone) {
+        ackInFlight = true;
+      }
+    }
     if (frame.IsData()) {
       ++dataFrames;
       received.push_back({frame.src.shortAddress, aFrame.sfdTime});
@@ -54,6 +70,10 @@ struct CoordinatorNode : phy::RadioObserver {
   phy::SimRadio radio;
   BeaconTransmitter beacons;
   GtsManager* gts = nullptr;
+  bool sendAcks = false;                   // acknowledge frames that ask for it
+  std::function<bool(uint8_t)> deafTo;     // by data frame sequence: true = not heard
+  uint8_t ack[kAckPsduLength] = {};
+  bool ackInFlight = false;
   uint32_t dataFrames = 0;
   std::vector<Rx> received;
   std::vector<GtsIndication> indications;
@@ -80,6 +100,7 @@ struct DeviceNode : phy::RadioObserver, BeaconTrackerObserver, SlottedCsmaObserv
   void HandleRxDone(const phy::RxFrame& aFrame) override {
     // Frame errors on the beacon (independent per node) when a test asks.
     if (beaconDropProbability > 0 && (aFrame.psdu[0] & 7) == 0 && dropRng.Bernoulli(beaconDropProbability)) return;
+    gts.HandleRxFrame(aFrame);
     (void)tracker.HandleRxFrame(aFrame);
   }
   void HandleCcaDone(bool aClear) override { csma.HandleCcaDone(aClear); }
@@ -105,12 +126,13 @@ struct DeviceNode : phy::RadioObserver, BeaconTrackerObserver, SlottedCsmaObserv
   void HandleGtsConfirm(const GtsCharacteristics&, Status aStatus) override { gtsConfirms.push_back(aStatus); }
   void HandleGtsDeallocated(bool) override { ++gtsDeallocations; }
 
-  // A data frame to the coordinator, no ACK request (into the CAP, or
-  // queued for the GTS).
-  Error SendData(uint8_t aSequence, uint8_t aPayloadLength = 30, bool aInGts = false) {
+  // A data frame to the coordinator (into the CAP, or queued for the GTS),
+  // an ACK requested only when asked.
+  Error SendData(uint8_t aSequence, uint8_t aPayloadLength = 30, bool aInGts = false, bool aAckRequest = false) {
     Frame frame;
     frame.type = static_cast<uint8_t>(FrameType::kData);
     frame.sequence = aSequence;
+    frame.ackRequest = aAckRequest;
     frame.panIdCompression = true;
     frame.dstPanId = kPan;
     frame.dst = MacAddress::Short(0x0000);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <map>
 
 #include "beacon_harness.hpp"
 
@@ -75,17 +76,24 @@ TEST(GtsManager, DescriptorsPersistForFourBeaconsAndIdleGtsExpire) {
   EXPECT_EQ(fields.superframe.finalCapSlot, 15);
 }
 
-TEST(GtsAir, AllocationOverTheAirAndTransmissionOnlyInTheSlots) {
-  BeaconStar star(3, 21);
-  GtsManager manager(SuperframeTiming(3, 3));  // BI = SD = 122.88 ms, slot 7.68 ms
-  star.coordinator->gts = &manager;
-  star.coordinator->beacons.SetBeaconContent(&manager);
+// Beacons of BO = SO = 3 (BI = SD = 122.88 ms, slot 7.68 ms) with the GTS
+// manager as their content, the first at 10 ms.
+BeaconStartParams StartGtsBeacons(BeaconStar& aStar, GtsManager& aManager) {
+  aStar.coordinator->gts = &aManager;
+  aStar.coordinator->beacons.SetBeaconContent(&aManager);
   BeaconStartParams params;
   params.panId = kPan;
   params.beaconOrder = 3;
   params.superframeOrder = 3;
   params.firstBeaconTime = 10000;
-  ASSERT_EQ(star.coordinator->beacons.Start(params), Error::kNone);
+  EXPECT_EQ(aStar.coordinator->beacons.Start(params), Error::kNone);
+  return params;
+}
+
+TEST(GtsAir, AllocationOverTheAirAndTransmissionOnlyInTheSlots) {
+  BeaconStar star(3, 21);
+  GtsManager manager(SuperframeTiming(3, 3));  // BI = SD = 122.88 ms, slot 7.68 ms
+  const BeaconStartParams params = StartGtsBeacons(star, manager);
   for (size_t i = 0; i < star.devices.size(); ++i) {
     star.devices[i]->shortAddress = static_cast<ShortAddress>(0x0001 + i);
     star.devices[i]->tracker.Start(kPan, 0x0000);
@@ -154,6 +162,75 @@ TEST(GtsAir, AllocationOverTheAirAndTransmissionOnlyInTheSlots) {
   EXPECT_FALSE(a.gts.HasTransmitGts());
   EXPECT_EQ(b.gts.TransmitGts().startSlot, 15);
   EXPECT_EQ(b.tracker.Sync().finalCapSlot, 14);
+}
+
+// A GTS frame that asks for an ACK: when none comes within
+// macAckWaitDuration it is sent again inside the same GTS while the
+// transaction (frame, ACK aTurnaroundTime later, IFS) still fits, and
+// given up after macMaxFrameRetries (3) retries.
+TEST(GtsAir, UnacknowledgedFrameIsResentInsideTheGts) {
+  BeaconStar star(1, 23);
+  GtsManager manager(SuperframeTiming(3, 3));  // slot 7.68 ms
+  star.coordinator->sendAcks = true;
+  std::map<uint8_t, int> heard;  // attempts per sequence at the coordinator
+  star.coordinator->deafTo = [&](uint8_t aSequence) {
+    const int attempt = ++heard[aSequence];
+    return (aSequence == 7 && attempt <= 2) || aSequence == 9;  // 7 lost twice, 9 every time
+  };
+  const BeaconStartParams params = StartGtsBeacons(star, manager);
+  DeviceNode& device = *star.devices[0];
+  device.shortAddress = 0x0001;
+  device.tracker.Start(kPan, 0x0000);
+  star.scheduler.RunUntil(20000);
+  ASSERT_EQ(device.gts.Request(Allocate(2), kPan, device.shortAddress, 1, device.csma, device.tracker.Sync()),
+            Error::kNone);
+  star.scheduler.RunUntil(10000 + 2 * 122880 + 5000);
+  ASSERT_EQ(device.gtsConfirms, std::vector<Status>{Status::kSuccess});
+  const size_t before = star.air.frames.size();
+  for (uint8_t sequence = 5; sequence <= 9; ++sequence) {
+    ASSERT_EQ(device.SendData(sequence, 30, true, true), Error::kNone) << int(sequence);
+    if (device.gts.Queued() == GtsDevice::kQueueCapacity) star.scheduler.RunFor(122880);
+  }
+  star.scheduler.RunFor(3 * 122880);
+  EXPECT_EQ(device.gts.Queued(), 0u);
+  EXPECT_EQ(heard[5], 1);
+  EXPECT_EQ(heard[6], 1);
+  EXPECT_EQ(heard[7], 3);  // twice unheard, then acknowledged
+  EXPECT_EQ(heard[8], 1);
+  EXPECT_EQ(heard[9], 4);  // the first try and 3 retries, then given up
+  EXPECT_EQ(device.gts.Counters().retries, 2u + 3u);
+  EXPECT_EQ(device.gts.Counters().noAck, 1u);
+  EXPECT_EQ(device.gts.Counters().sentInGts, 4u);
+  // Every transaction inside the GTS, every retry a full ACK wait after
+  // the try before it, every ACK aTurnaroundTime after its frame.
+  const SuperframeTiming timing(3, 3);
+  const GtsDescriptor& slot = device.gts.TransmitGts();
+  const TimeUs gtsStart = timing.SlotStartUs(slot.startSlot);
+  const TimeUs gtsEnd = gtsStart + timing.SlotDurationUs() * slot.length;
+  TimeUs lastEnd = 0;
+  uint8_t lastSequence = 0;
+  int acks = 0;
+  for (size_t i = before; i < star.air.frames.size(); ++i) {
+    const auto& tx = star.air.frames[i];
+    const uint8_t type = tx.psdu[0] & 7;
+    if (type == static_cast<uint8_t>(FrameType::kAck)) {
+      ++acks;
+      EXPECT_EQ(tx.start, lastEnd + phy::kTurnaroundUs);
+      continue;
+    }
+    if (type != static_cast<uint8_t>(FrameType::kData)) continue;
+    const TimeUs offset = (tx.start - params.firstBeaconTime) % timing.BeaconIntervalUs();
+    EXPECT_GE(offset, gtsStart);
+    EXPECT_LE(offset + (tx.end - tx.start) + phy::kTurnaroundUs + phy::FrameAirtimeUs(kAckPsduLength) +
+                  kMinLifsSymbols * kSymbolUs,
+              gtsEnd);
+    if (tx.psdu[2] == lastSequence) {
+      EXPECT_GE(tx.start, lastEnd + kAckWaitUs);  // a retry
+    }
+    lastEnd = tx.end;
+    lastSequence = tx.psdu[2];
+  }
+  EXPECT_EQ(acks, 4);
 }
 
 }  // namespace

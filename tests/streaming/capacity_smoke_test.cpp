@@ -81,7 +81,10 @@ TEST(CapacitySmoke, NonbeaconPointRunsThroughTheMac) {
   EXPECT_LE(result.p99LatencyMs, 100.0);
 }
 
-TEST(CapacitySmoke, StandardGtsCarriesItsNodesButNotThroughFrameErrors) {
+// Standard GTS with ACK and retransmission inside the GTS (GtsDevice): the
+// lost frames and ACKs are carried, but a beacon the node misses costs it
+// that superframe's GTS, and its batch one BI: at 5 % the latency bound breaks.
+TEST(CapacitySmoke, StandardGtsRetransmitsButMissedBeaconsCostABeaconInterval) {
   CapacityRun run = Point(3, false);
   run.mode = StreamMacMode::kGts;
   run.frameErrorRate = 0.0;
@@ -91,7 +94,9 @@ TEST(CapacitySmoke, StandardGtsCarriesItsNodesButNotThroughFrameErrors) {
   EXPECT_LE(clean.p99LatencyMs, 100.0);
   run.frameErrorRate = 0.05;
   const CapacityRunResult lossy = RunCapacity(run);
-  EXPECT_LT(lossy.deliveryRatio, 0.99);  // no ACK in the GTS: a lost frame is a lost batch
+  EXPECT_GE(lossy.deliveryRatio, 0.999);  // was below 0.99 without ACKs: a lost frame was a lost batch
+  EXPECT_GT(lossy.retransmissions, 0u);
+  EXPECT_GT(lossy.p99LatencyMs, 100.0);
   EXPECT_FALSE(MeetsTarget(lossy));
 }
 

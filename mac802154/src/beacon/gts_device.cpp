@@ -3,6 +3,7 @@
 #include "bsn/mac/beacon/gts_device.hpp"
 
 #include "bsn/mac/frame.hpp"
+#include "bsn/mac/mac_constants.hpp"
 #include "bsn/stack/byte_writer.hpp"
 
 namespace bsn::mac {
@@ -56,6 +57,7 @@ Error GtsDevice::Queue(const uint8_t* aPsdu, uint8_t aLength) {
   Entry& entry = mQueue[(mQueueHead + mQueueCount) % kQueueCapacity];
   for (uint8_t i = 0; i < aLength; ++i) entry.psdu[i] = aPsdu[i];
   entry.length = aLength;
+  entry.retries = 0;
   ++mQueueCount;
   return Error::kNone;
 }
@@ -89,21 +91,47 @@ void GtsDevice::HandleBeacon(const TrackedBeacon& aBeacon, const SuperframeSync&
     mPending = false;
     mObserver.HandleGtsConfirm(mRequest, Status::kNoData);
   }
-  if (mTxGts.length == 0 || mInFlight) return;
+  if (mTxGts.length == 0 || mInFlight || mAwaitingAck) return;
   // The first SHR on the GTS's first slot boundary (the radio adds aTurnaroundTime).
   const TimeUs start = aBeacon.shrStart + aSync.timing.SlotStartUs(mTxGts.startSlot);
   mGtsEnd = start + aSync.timing.SlotDurationUs() * mTxGts.length;
   mTimer.StartAt(start - phy::kTurnaroundUs);
 }
 
-void GtsDevice::HandleTimer() { SendHeadOrStop(); }
+void GtsDevice::HandleTimer() {
+  if (mAwaitingAck) {
+    // No ACK within macAckWaitDuration: again, or given up after
+    // macMaxFrameRetries. The wait already exceeds the frame's IFS.
+    mAwaitingAck = false;
+    Entry& head = mQueue[mQueueHead];
+    if (head.retries < mMaxRetries) {
+      ++head.retries;
+      ++mCounters.retries;
+    } else {
+      ++mCounters.noAck;
+      PopHead();
+    }
+  }
+  SendHeadOrStop();
+}
 
-// The frame and its IFS must end within the GTS (7.5.7.3).
+// Frame control bit 5: acknowledgment request (7.2.1.1.4).
+bool GtsDevice::HeadWantsAck() const { return (mQueue[mQueueHead].psdu[0] & 0x20) != 0; }
+
+void GtsDevice::PopHead() {
+  mQueueHead = static_cast<uint8_t>((mQueueHead + 1) % kQueueCapacity);
+  --mQueueCount;
+}
+
+// The transaction (frame, and its ACK aTurnaroundTime later when one is
+// requested) and its IFS must end within the GTS (7.5.7.3).
 void GtsDevice::SendHeadOrStop() {
   if (mQueueCount == 0) return;
   const Entry& head = mQueue[mQueueHead];
   const TimeUs shr = mScheduler.Now() + phy::kTurnaroundUs;
-  if (shr + phy::FrameAirtimeUs(head.length) + IfsAfter(head.length) > mGtsEnd) {
+  TimeUs transaction = phy::FrameAirtimeUs(head.length);
+  if (HeadWantsAck()) transaction += phy::kTurnaroundUs + phy::FrameAirtimeUs(kAckPsduLength);
+  if (shr + transaction + IfsAfter(head.length) > mGtsEnd) {
     ++mCounters.deferredToNextGts;
     return;
   }
@@ -117,11 +145,29 @@ void GtsDevice::HandleTxDone(Error aStatus, TimeUs aSfdTime) {
   mInFlight = false;
   const uint8_t length = mQueue[mQueueHead].length;
   if (aStatus == Error::kNone) {
+    if (HeadWantsAck()) {
+      mAwaitingAck = true;
+      mTimer.StartAt(mScheduler.Now() + kAckWaitUs);
+      return;
+    }
     ++mCounters.sentInGts;
-    mQueueHead = static_cast<uint8_t>((mQueueHead + 1) % kQueueCapacity);
-    --mQueueCount;
+    PopHead();
   }
   // The next frame after the IFS, less the turnaround the radio adds.
+  mTimer.StartAt(mScheduler.Now() + IfsAfter(length) - phy::kTurnaroundUs);
+}
+
+void GtsDevice::HandleRxFrame(const phy::RxFrame& aFrame) {
+  if (!mAwaitingAck || aFrame.length != kAckPsduLength || aFrame.fcs == phy::RxFcs::kInvalid) return;
+  Frame ack;
+  if (ParseFrame(ByteView(aFrame.psdu, aFrame.length), ack) != Error::kNone || !ack.IsAck() || !ack.fcsOk) return;
+  const Entry& head = mQueue[mQueueHead];
+  if (ack.sequence != head.psdu[2]) return;  // the sequence number follows the frame control
+  mAwaitingAck = false;
+  const uint8_t length = head.length;
+  ++mCounters.sentInGts;
+  PopHead();
+  // The IFS follows the ACK (7.5.1.3).
   mTimer.StartAt(mScheduler.Now() + IfsAfter(length) - phy::kTurnaroundUs);
 }
 

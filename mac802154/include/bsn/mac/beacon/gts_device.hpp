@@ -3,7 +3,11 @@
 // a following beacon (or NO_DATA after aGTSDescPersistenceTime beacons
 // without one), and transmission of queued frames inside the device's
 // transmit GTS only: the first SHR on the GTS start, frames back to back
-// with their IFS, none that would not end one IFS before the GTS ends.
+// with their IFS, none whose transaction would not end one IFS before the
+// GTS ends. A frame that requests an ACK waits macAckWaitDuration for it
+// (the coordinator sends it aTurnaroundTime after the frame in the CFP,
+// 7.5.6.4.2) and is sent again, up to macMaxFrameRetries times, in this GTS
+// while the transaction still fits, else in the next.
 #pragma once
 
 #include <cstdint>
@@ -28,8 +32,10 @@ class GtsDeviceObserver {
 };
 
 struct GtsDeviceCounters {
-  uint32_t sentInGts = 0;
+  uint32_t sentInGts = 0;          // frames done: sent (no ACK requested) or acknowledged
   uint32_t deferredToNextGts = 0;  // Queue left over at the GTS end
+  uint32_t retries = 0;            // transmissions again after no ACK came
+  uint32_t noAck = 0;              // frames dropped after macMaxFrameRetries retries
 };
 
 class GtsDevice {
@@ -51,14 +57,21 @@ class GtsDevice {
   bool HasTransmitGts() const { return mTxGts.length > 0; }
   const GtsDescriptor& TransmitGts() const { return mTxGts; }
 
-  // Forwarded by the owner for each tracked beacon and each TxDone.
+  // macMaxFrameRetries for frames that request an ACK (default 3).
+  void SetMaxFrameRetries(uint8_t aRetries) { mMaxRetries = aRetries; }
+
+  // Forwarded by the owner for each tracked beacon, each TxDone and each
+  // received frame (an ACK for the frame in flight ends its wait).
   void HandleBeacon(const TrackedBeacon& aBeacon, const SuperframeSync& aSync);
   void HandleTxDone(Error aStatus, TimeUs aSfdTime);
+  void HandleRxFrame(const phy::RxFrame& aFrame);
   const GtsDeviceCounters& Counters() const { return mCounters; }
 
  private:
   void HandleTimer();
   void SendHeadOrStop();
+  void PopHead();
+  bool HeadWantsAck() const;
 
   Scheduler& mScheduler;
   phy::Radio& mRadio;
@@ -72,9 +85,12 @@ class GtsDevice {
   SuperframeSync mSync;
   TimeUs mGtsEnd = 0;
   bool mInFlight = false;
+  bool mAwaitingAck = false;
+  uint8_t mMaxRetries = 3;
   struct Entry {
     uint8_t psdu[phy::kMaxPsduLength];
     uint8_t length;
+    uint8_t retries;  // transmissions again after no ACK
   };
   Entry mQueue[kQueueCapacity];
   uint8_t mQueueHead = 0;
