@@ -170,11 +170,29 @@ void CoordinatorSecurity::CompleteRemoteJoiner(uint16_t aShortAddress) {
   }
 }
 
+bool CoordinatorSecurity::IsRouterChildFrame(uint16_t aAddress) const {
+  const mac::AcceptedFrameSecurity& frame = mHook.LastAccepted();
+  if (mNlme == nullptr || !frame.secured || frame.linkKey || !frame.source.IsShort() ||
+      frame.source.shortAddress != aAddress) {
+    return false;
+  }
+  const nwk::NeighborTable& neighbors = mNlme->Neighbors();
+  for (size_t i = 0; i < neighbors.Count(); ++i) {
+    const nwk::Neighbor& n = neighbors.At(i);
+    if (n.shortAddress == aAddress && n.relationship == nwk::Relationship::kChild &&
+        n.deviceType == nwk::DeviceType::kRouter) {
+      return true;
+    }
+  }
+  return false;
+}
+
 void CoordinatorSecurity::HandleUpdateDevice(uint16_t aRouter, ByteView aNsdu) {
   UpdateDevice update;
-  const mac::AcceptedFrameSecurity& frame = mHook.LastAccepted();
-  // From a router that holds the network key (never under a link key).
-  if (ParseUpdateDeviceFrame(aNsdu, update) != Error::kNone || !frame.secured || frame.linkKey || mNwk == nullptr ||
+  // From a router of ours that holds the network key, sent by itself (not
+  // relayed, not under a link key): an end device holding the key cannot
+  // claim children, nor move another device's address in our tables.
+  if (ParseUpdateDeviceFrame(aNsdu, update) != Error::kNone || !IsRouterChildFrame(aRouter) || mNwk == nullptr ||
       update.status != UpdateDeviceStatus::kUnsecuredJoin || update.deviceIeee == 0) {
     ++mCounters.updatesRefused;
     return;

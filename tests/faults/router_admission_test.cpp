@@ -16,6 +16,8 @@
 #include "bsn/crypto/software_aes_engine.hpp"
 #include "bsn/mac/frame.hpp"
 #include "bsn/mac/security/frame_ccm.hpp"
+#include "bsn/coordinator/trust_centre_frames.hpp"
+#include "bsn/nwk/nwk_frame.hpp"
 #include "bsn/phy/sim_radio.hpp"
 #include "fault_network.hpp"
 
@@ -274,6 +276,59 @@ TEST(RouterAdmissionTest, TsharkReadsUpdateDeviceTunnelAndTheRelayedKey) {
   EXPECT_TRUE(tshark::HasField(json, "zbee.sec.src64", tshark::HexColons(tc, 8)));
   EXPECT_EQ(json.find("zbee_aps.cmd.key\""), std::string::npos);  // the key itself nowhere readable
   std::printf("tshark: %zu frames, Update-Device, Tunnel and the APS-secured relayed key dissected\n", frames.size());
+}
+
+// Only a router of the coordinator's may report children: an end device
+// that holds the network key (an insider) forging Update-Device commands
+// for another node, to move that node's address in the coordinator's
+// tables, is refused, and the node streams on.
+TEST(RouterAdmissionTest, UpdateDeviceFromAnEndDeviceIsRefused) {
+  FaultNetwork network(TwoBehindTheRouter());
+  ASSERT_TRUE(network.Start()) << network.JoinReport();
+  network.RunFor(1000000);
+  sim::NodeDevice& insider = *network.Node(0);  // a child of the coordinator
+  const size_t victim = 2;                      // a child of the router
+  const uint16_t victimShort = network.Node(victim)->ShortAddress();
+  const uint16_t pan = network.Coordinator()->App().PanId();
+  phy::SimRadio rogue(network.Medium(), phy::Position{0.2, 0.0, -0.3});
+  ASSERT_EQ(rogue.SetChannel(15), Error::kNone);
+  const coordinator::CoordinatorSecurityCounters& tc = network.Coordinator()->Security()->Counters();
+  const uint32_t refusedBefore = tc.updatesRefused;
+  const uint32_t receivedBefore = tc.updatesReceived;
+  int sent = 0;
+  for (int i = 0; i < 20; ++i) {
+    coordinator::UpdateDevice update;
+    update.deviceIeee = network.NodeIeee(victim);
+    update.deviceShort = static_cast<uint16_t>(0x1200 + i);
+    uint8_t aps[coordinator::kUpdateDeviceFrameLength] = {};
+    ByteWriter apsWriter(aps, sizeof(aps));
+    ASSERT_EQ(coordinator::WriteUpdateDeviceFrame(update, static_cast<uint8_t>(i), apsWriter), Error::kNone);
+    uint8_t nsdu[64] = {};
+    ByteWriter nwkWriter(nsdu, sizeof(nsdu));
+    nwk::NwkHeader header;
+    header.dst = 0x0000;
+    header.src = insider.ShortAddress();
+    header.radius = 1;
+    header.seq = static_cast<uint8_t>(200 + i);
+    ASSERT_EQ(nwk::WriteNwkFrame(header, apsWriter.Written(), nwkWriter), Error::kNone);
+    const std::vector<uint8_t> payload(nsdu, nsdu + nwkWriter.Length());
+    const auto psdu = rogue::SecuredAs(network.NetworkKey(), network.NodeIeee(0), 5000000 + i,
+                                       rogue::DataFrame(pan, insider.ShortAddress(), static_cast<uint8_t>(i), payload));
+    sent += rogue.Transmit(psdu.data(), static_cast<uint8_t>(psdu.size())) == Error::kNone ? 1 : 0;
+    network.RunFor(50000);
+  }
+  network.RunFor(1000000);
+  const uint32_t refused = tc.updatesRefused - refusedBefore;
+  std::printf("router admission: %d Update-Device forgeries from an end device, %u refused, %u accepted\n", sent,
+              refused, tc.updatesReceived - receivedBefore);
+  EXPECT_EQ(tc.updatesReceived, receivedBefore);
+  EXPECT_GE(refused, static_cast<uint32_t>(sent) * 7 / 10);  // sent without CCA: some collide
+  for (const coordinator::NodeRecord& record : network.Coordinator()->App().Nodes()) {
+    if (record.inUse && record.ieeeAddress == network.NodeIeee(victim)) EXPECT_EQ(record.shortAddress, victimShort);
+  }
+  const uint64_t before = network.ReceivedCount(victim);
+  network.RunFor(1000000);
+  EXPECT_GE(network.ReceivedCount(victim) - before, 45u);
 }
 
 // A removal rotates the network key (docs/security.md "Key rotation"): the

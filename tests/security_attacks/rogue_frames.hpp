@@ -10,7 +10,10 @@
 #include <vector>
 
 #include "bsn/app/profile_ids.hpp"
+#include "bsn/crypto/software_aes_engine.hpp"
 #include "bsn/mac/frame.hpp"
+#include "bsn/mac/security/frame_ccm.hpp"
+#include "bsn/mac/security/network_security.hpp"
 #include "bsn/nwk/aps_frame.hpp"
 #include "bsn/nwk/nwk_frame.hpp"
 
@@ -62,6 +65,23 @@ inline std::vector<uint8_t> Written(const mac::Frame& aFrame) {
   ByteWriter writer(psdu.data(), psdu.size());
   EXPECT_EQ(mac::WriteFrame(aFrame, writer), Error::kNone);
   psdu.resize(writer.Length());
+  return psdu;
+}
+
+// aFrame secured as the network would (ENC-MIC-32, the network key's id)
+// under aKey, as if sent by aSource with frame counter aCounter.
+inline std::vector<uint8_t> SecuredAs(const uint8_t aKey[16], uint64_t aSource, uint32_t aCounter, mac::Frame aFrame) {
+  crypto::SoftwareAesEngine aes;
+  aFrame.securityEnabled = true;
+  aFrame.security.level = mac::SecurityLevel::kEncMic32;
+  aFrame.security.keyIdMode = mac::KeyIdMode::kIndex;
+  aFrame.security.keyIndex = mac::kNetworkKeyIndex;
+  aFrame.security.frameCounter = aCounter;
+  std::vector<uint8_t> psdu(127);
+  size_t length = 0;
+  EXPECT_EQ(mac::WriteSecuredFrame(aes, aKey, aSource, aFrame, MutableByteView(psdu.data(), psdu.size()), length),
+            Error::kNone);
+  psdu.resize(length);
   return psdu;
 }
 

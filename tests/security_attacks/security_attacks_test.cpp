@@ -33,23 +33,7 @@ mac::Frame RogueDataFrame(uint16_t aPan, uint16_t aSource, uint8_t aSequence, co
   return rogue::DataFrame(aPan, aSource, aSequence, aPayload);
 }
 
-// aFrame secured as the network would (ENC-MIC-32, the network key's id)
-// under aKey, as if sent by aSource with frame counter aCounter.
-std::vector<uint8_t> SecuredAs(const uint8_t aKey[16], uint64_t aSource, uint32_t aCounter, mac::Frame aFrame) {
-  crypto::SoftwareAesEngine aes;
-  aFrame.securityEnabled = true;
-  aFrame.security.level = mac::SecurityLevel::kEncMic32;
-  aFrame.security.keyIdMode = mac::KeyIdMode::kIndex;
-  aFrame.security.keyIndex = mac::kNetworkKeyIndex;
-  aFrame.security.frameCounter = aCounter;
-  std::vector<uint8_t> psdu(127);
-  size_t length = 0;
-  EXPECT_EQ(mac::WriteSecuredFrame(aes, aKey, aSource, aFrame, MutableByteView(psdu.data(), psdu.size()), length),
-            Error::kNone);
-  psdu.resize(length);
-  return psdu;
-}
-
+using rogue::SecuredAs;
 using rogue::Written;
 
 // The legit nodes' secured data frames the rogue recorded (to the coordinator).

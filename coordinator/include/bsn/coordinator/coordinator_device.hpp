@@ -87,7 +87,7 @@ class CoordinatorDevice {
       mSecurity.Hook().SetRejectionObserver(&mApp);
       mApp.SetSecurity(&mSecurity);
       // NWK -> security (routers' Update-Device) -> APS.
-      mSecurity.Bind(mAps, mApp, mNwk);
+      mSecurity.Bind(mAps, mApp, mNwk, mNlme);
       mNwk.SetDataObserver(&mSecurity);
     }
   }

@@ -67,7 +67,7 @@ struct CoordinatorSecurityCounters {
   uint32_t nextKeySendFailures = 0;   // The NWK refused one, or the device has no link key here.
   uint32_t keySwitches = 0;           // Switch-Key broadcasts (the new key current here).
   uint32_t updatesReceived = 0;       // Update-Device commands from routers (under the network key).
-  uint32_t updatesRefused = 0;        // Update-Device commands not under the network key, malformed, or table full.
+  uint32_t updatesRefused = 0;        // Update-Device commands not from a router child under the network key, malformed, or table full.
   uint32_t remoteKeysSent = 0;        // Tunnel commands (a child's Transport-Key) handed to the NWK.
   uint32_t remoteKeySendFailures = 0;
   uint32_t remoteJoinsRefused = 0;    // Devices of a router that were not commissioned: Remove-Device sent.
@@ -99,11 +99,14 @@ class CoordinatorSecurity final : public nwk::NldeObserver {
   // Boot: the network key, the level policy, the frame counter restored.
   [[nodiscard]] Error Init(const uint8_t aNetworkKey[crypto::kAesKeySize], uint64_t aOwnIeee);
   // Step 6's wiring: frames that are not ours go to aAps; aApp hears of a
-  // router's children (HandleChildJoined); aNwk sends Tunnel/Remove-Device.
-  void Bind(nwk::NldeObserver& aAps, nwk::NlmeObserver& aApp, nwk::NldeDataSink& aNwk) {
+  // router's children (HandleChildJoined); aNwk sends Tunnel/Remove-Device;
+  // aNlme says which devices joined us as routers (only they may send
+  // Update-Device).
+  void Bind(nwk::NldeObserver& aAps, nwk::NlmeObserver& aApp, nwk::NldeDataSink& aNwk, const nwk::Nlme& aNlme) {
     mAps = &aAps;
     mApp = &aApp;
     mNwk = &aNwk;
+    mNlme = &aNlme;
   }
 
   // Commissioning (from the host): aInstallCode is kInstallCodeLength
@@ -189,6 +192,8 @@ class CoordinatorSecurity final : public nwk::NldeObserver {
   // aIeee under the key-transport key of its install code, into aWriter.
   Error WriteSecuredKey(const Commissioned& aEntry, bool aNext, ByteWriter& aWriter);
   void HandleUpdateDevice(uint16_t aRouter, ByteView aNsdu);
+  // aAddress joined us as a router, and the frame being handled came from it directly.
+  bool IsRouterChildFrame(uint16_t aAddress) const;
   void SendTunnelledKey(RemoteJoiner& aJoiner, nwk::NldeDataSink& aNwk);
   // Remove-Device: aRouter tells its child aIeee to leave.
   void SendRemoveDevice(uint64_t aIeee, uint16_t aRouter, nwk::NldeDataSink& aNwk);
@@ -200,6 +205,7 @@ class CoordinatorSecurity final : public nwk::NldeObserver {
   nwk::NldeObserver* mAps = nullptr;
   nwk::NlmeObserver* mApp = nullptr;
   nwk::NldeDataSink* mNwk = nullptr;
+  const nwk::Nlme* mNlme = nullptr;
   RemoteJoiner mRemoteJoiners[kMaxRemoteJoiners];
   Commissioned mCommissioned[kMaxCommissionedNodes];
   LinkKeyUse mLinkKeyInUse[mac::kMaxLinkKeyPeers];
