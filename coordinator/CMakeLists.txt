@@ -2,7 +2,8 @@
 #   bsn_coordinator  MAC/NWK adapter, node table, host-link output queue,
 #                    the Coordinator application and CoordinatorDevice;
 #                    MAC security and admission of both ends (install-code
-#                    link keys, network key transport)
+#                    link keys, network key transport); the BSN streaming
+#                    schedule of a beacon-enabled network
 bsn_core_library(bsn_coordinator
   src/mac_nwk_adapter.cpp
   src/key_transport.cpp
@@ -14,5 +15,6 @@ bsn_core_library(bsn_coordinator
   src/node_table.cpp
   src/host_link_output.cpp
   src/coordinator.cpp
+  src/coordinator_bsn_streams.cpp
 )
-target_link_libraries(bsn_coordinator PUBLIC bsn_nwk bsn_mac bsn_mac_security bsn_crypto bsn_app_profile bsn_stack)
+target_link_libraries(bsn_coordinator PUBLIC bsn_nwk bsn_mac bsn_mac_beacon bsn_mac_security bsn_crypto bsn_app_profile bsn_stack)

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "bsn/app/profile_ids.hpp"
+#include "bsn/coordinator/coordinator_bsn_streams.hpp"
 #include "bsn/nwk/nwk_frame.hpp"
 
 namespace bsn::coordinator {
@@ -61,6 +62,7 @@ void Coordinator::HandleNetworkFormed(Error aStatus) {
   mChannel = network.channel;
   mPanId = network.panId;
   if (mSecurity != nullptr) mSecurity->HandleNetworkFormed(mPanId);
+  if (mBsn != nullptr) mBsn->Start(mPanId);
 
   bsn_CoordinatorEvent event = bsn_CoordinatorEvent_init_default;
   event.which_event = bsn_CoordinatorEvent_network_formed_tag;
@@ -96,6 +98,7 @@ void Coordinator::HandleChildJoined(uint16_t aShortAddress, uint64_t aExtendedAd
     record->lastSeen = NetworkTime();
   }
   if (mSecurity != nullptr) mSecurity->HandleChildJoined(aExtendedAddress, aShortAddress, mPanId);
+  if (mBsn != nullptr && rejoin) mBsn->Release(previousShort);  // The node asks for its stream again.
 
   bsn_CoordinatorEvent event = bsn_CoordinatorEvent_init_default;
   if (rejoin) {
@@ -121,6 +124,7 @@ void Coordinator::HandleChildLeft(uint16_t aShortAddress) {
     event.event.node_left.ieee_address = record->ieeeAddress;
     mNodes.Remove(*record);
   }
+  if (mBsn != nullptr) mBsn->Release(aShortAddress);  // Its slot is free for the next stream.
   SendEvent(event);
 }
 
@@ -318,9 +322,42 @@ void Coordinator::ForwardNodeFrame(const nwk::ApsDataIndication& aIndication) {
   frame.lqi = aIndication.lqi;
   frame.cluster_id = aIndication.cluster;
   frame.aps_counter = aIndication.counter;
-  frame.payload.size = static_cast<pb_size_t>(aIndication.asdu.size);
-  std::memcpy(frame.payload.bytes, aIndication.asdu.data, aIndication.asdu.size);
-  SendRecord(frame);
+  SendNodeFrame(frame, aIndication.asdu);
+}
+
+void Coordinator::ForwardSlotBatch(uint16_t aShortAddress, uint8_t aSequence, ByteView aBatch, int8_t aRssiDbm,
+                                   uint8_t aLqi) {
+  if (aBatch.size > app::kMaxAppPayload) {
+    ++mCounters.malformedDropped;
+    return;
+  }
+  ++mCounters.framesReceived;
+  const TimeUs rxTime = NetworkTime();  // Handed up now (a batch may have waited for an earlier one).
+  NodeRecord* record = mNodes.FindByShort(aShortAddress);
+  if (record != nullptr) {
+    // No APS counter on slot frames: the node table counts them without
+    // a loss estimate (the host counts lost samples by their indices).
+    record->lastSeen = rxTime;
+    record->lqi = aLqi;
+    record->rssiDbm = aRssiDbm;
+    ++record->framesReceived;
+    record->bytesReceived += static_cast<uint32_t>(aBatch.size);
+  }
+  bsn_NodeFrame frame = bsn_NodeFrame_init_default;
+  frame.rx_time_us = static_cast<uint64_t>(rxTime);
+  frame.short_address = aShortAddress;
+  frame.ieee_address = record != nullptr ? record->ieeeAddress : 0;
+  frame.rssi_dbm = aRssiDbm;
+  frame.lqi = aLqi;
+  frame.cluster_id = static_cast<uint16_t>(app::ClusterId::kOrientationDeltaBatch);
+  frame.aps_counter = aSequence;
+  SendNodeFrame(frame, aBatch);
+}
+
+void Coordinator::SendNodeFrame(bsn_NodeFrame& aFrame, ByteView aPayload) {
+  aFrame.payload.size = static_cast<pb_size_t>(aPayload.size);
+  std::memcpy(aFrame.payload.bytes, aPayload.data, aPayload.size);
+  SendRecord(aFrame);
 }
 
 void Coordinator::HandleApsDataConfirm(uint8_t, Error aStatus) {

@@ -1,6 +1,9 @@
 // MacNwkAdapter: NWK-side MLME/MCPS calls onto bsn::mac::Mac and back.
 #include "bsn/coordinator/mac_nwk_adapter.hpp"
 
+#include "bsn/mac/beacon/bsn_schedule_payload.hpp"
+#include "bsn/mac/beacon/network_clock.hpp"
+
 namespace bsn::coordinator {
 namespace {
 
@@ -36,10 +39,37 @@ Error MacNwkAdapter::StartActiveScan(uint32_t aChannelMask) {
 }
 
 Error MacNwkAdapter::StartNetwork(uint16_t aPanId, uint8_t aChannel, bool aPanCoordinator) {
-  return ToError(mMac->MlmeStartRequest(aPanId, aChannel, aPanCoordinator));
+  if (mBeaconOrder == mac::kNonBeaconOrder) return ToError(mMac->MlmeStartRequest(aPanId, aChannel, aPanCoordinator));
+  mac::MlmeStartParams start;
+  start.panId = aPanId;
+  start.channel = aChannel;
+  start.panCoordinator = aPanCoordinator;
+  start.beaconOrder = mBeaconOrder;
+  start.superframeOrder = mSuperframeOrder;
+  return ToError(mMac->MlmeStartRequest(start));
+}
+
+bool MacNwkAdapter::SendsBeacons(uint16_t aPanId, uint16_t aShortAddress) const {
+  for (const BeaconPan& pan : mBeaconPans) {
+    if (pan.panId == aPanId && pan.shortAddress == aShortAddress) return true;
+  }
+  return false;
+}
+
+void MacNwkAdapter::RememberBeaconPan(uint16_t aPanId, uint16_t aShortAddress) {
+  if (SendsBeacons(aPanId, aShortAddress)) return;
+  mBeaconPans[mNextBeaconPan] = BeaconPan{aPanId, aShortAddress};
+  mNextBeaconPan = (mNextBeaconPan + 1) % kBeaconPans;
 }
 
 Error MacNwkAdapter::Associate(uint8_t aChannel, uint16_t aPanId, uint16_t aCoordShortAddress, uint8_t aCapability) {
+  if (mTrackBeacons && SendsBeacons(aPanId, aCoordShortAddress)) {
+    // Track the parent's beacon first: the association request then waits
+    // for the first beacon and goes in the CAP (slotted CSMA-CA, 7.5.1.4).
+    IgnoreError(ToError(mMac->MlmeSet(mac::PibAttribute::kPanId, aPanId)));
+    IgnoreError(ToError(mMac->MlmeSet(mac::PibAttribute::kCoordShortAddress, aCoordShortAddress)));
+    BSN_RETURN_IF_ERROR(ToError(mMac->MlmeSyncRequest(aChannel)));
+  }
   return ToError(mMac->MlmeAssociateRequest(aChannel, aPanId, mac::MacAddress::Short(aCoordShortAddress),
                                            mac::CapabilityInfo::FromByte(aCapability)));
 }
@@ -146,6 +176,7 @@ void MacNwkAdapter::HandleMcpsDataIndication(const mac::McpsDataIndication& aInd
 void MacNwkAdapter::HandleMlmeAssociateIndication(mac::ExtendedAddress aDevice,
                                                   const mac::CapabilityInfo& aCapability) {
   const uint8_t capability = aCapability.ToByte();
+  SetAssociated(aDevice, false);  // A new request: its response decides anew.
   if (mPolicy != nullptr && !mPolicy->AllowAssociation(aDevice, capability)) {
     ++mCounters.associationsRefused;
     IgnoreError(ToError(mMac->MlmeAssociateResponse(aDevice, mac::kBroadcastShortAddress,
@@ -166,10 +197,32 @@ void MacNwkAdapter::HandleMlmeAssociateConfirm(mac::ShortAddress aAssocShortAddr
   mNlme->HandleAssociateConfirm(aAssocShortAddress, status);
 }
 
+bool MacNwkAdapter::WasAssociated(uint64_t aDevice) const {
+  for (uint64_t device : mAssociated) {
+    if (device == aDevice && aDevice != 0) return true;
+  }
+  return false;
+}
+
+void MacNwkAdapter::SetAssociated(uint64_t aDevice, bool aAssociated) {
+  for (uint64_t& device : mAssociated) {
+    if (device == aDevice) device = 0;
+  }
+  if (!aAssociated) return;
+  mAssociated[mNextAssociated] = aDevice;
+  mNextAssociated = (mNextAssociated + 1) % kAssociated;
+}
+
 void MacNwkAdapter::HandleMlmeCommStatusIndication(const mac::MacAddress& aDst, mac::Status aStatus) {
   // Association responses go to the device's extended address (802.15.4-2006
   // 7.3.2); a refusal we sent ourselves (allow-list) concerns no NWK slot,
   // and the NLME ignores devices that are not its children.
+  if (aDst.IsExtended()) {
+    const bool delivered = aStatus == mac::Status::kSuccess;
+    // A stale response (to a retried request) whose twin was delivered.
+    if (!delivered && WasAssociated(aDst.extendedAddress)) return;
+    if (delivered) SetAssociated(aDst.extendedAddress, true);
+  }
   if (mNlme != nullptr && aDst.IsExtended()) {
     mNlme->HandleAssociateResponseStatus(aDst.extendedAddress, aStatus == mac::Status::kSuccess);
   }
@@ -178,8 +231,29 @@ void MacNwkAdapter::HandleMlmeCommStatusIndication(const mac::MacAddress& aDst, 
   }
 }
 
+void MacNwkAdapter::HandleMlmeSyncLossIndication(mac::Status) {
+  // The tracked beacon is gone (4 missed): search for it again; frames
+  // fail until it is found (the NWK's parent-loss rules see them).
+  if (mTrackBeacons) IgnoreError(ToError(mMac->MlmeSyncRequest(mMac->GetChannel())));
+}
+
 void MacNwkAdapter::HandleMlmeBeaconNotifyIndication(const mac::PanDescriptor& aPan, ByteView aBeaconPayload) {
   if (mNlme == nullptr) return;
+  if (aPan.superframe.beaconOrder != mac::kNonBeaconOrder) {
+    // A BSN schedule beacon: the network timestamp and the schedule come
+    // before the ZigBee payload (docs/streaming.md, "Beacon payload
+    // layout"); the NWK reads only the latter.
+    TimeUs networkTime = 0;
+    mac::BsnSchedule schedule;
+    if (mac::ParseBeaconTimestamp(aBeaconPayload, networkTime) == Error::kNone &&
+        mac::ParseBsnSchedule(aBeaconPayload.Subview(mac::kBeaconTimestampLength,
+                                                     aBeaconPayload.size - mac::kBeaconTimestampLength),
+                              schedule) == Error::kNone) {
+      const size_t skip = mac::kBeaconTimestampLength + schedule.EncodedLength();
+      aBeaconPayload = skip <= aBeaconPayload.size ? aBeaconPayload.Subview(skip, aBeaconPayload.size - skip) : ByteView();
+    }
+    if (aPan.coordAddress.IsShort()) RememberBeaconPan(aPan.coordPanId, aPan.coordAddress.shortAddress);
+  }
   nwk::PanDescriptor descriptor;
   descriptor.channel = aPan.logicalChannel;
   descriptor.panId = aPan.coordPanId;

@@ -58,7 +58,9 @@ int IndirectQueue::FindExpired(TimeUs aNow) const {
 TimeUs IndirectQueue::EarliestExpiry() const {
   TimeUs earliest = kTimeNever;
   for (uint8_t i = 0; i < kIndirectQueueCapacity; ++i) {
-    if (mUsed[i] && mEntries[i].expiry < earliest) earliest = mEntries[i].expiry;
+    // A transaction in flight ends with its transmission (FindExpired skips
+    // it too): counting its expiry would re-arm the timer in the past forever.
+    if (mUsed[i] && !mEntries[i].inFlight && mEntries[i].expiry < earliest) earliest = mEntries[i].expiry;
   }
   return earliest;
 }

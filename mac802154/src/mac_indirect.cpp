@@ -27,6 +27,7 @@ void Mac::HandleDataRequestFrame(const Frame& aFrame) {
   if (EnqueueFrame(frame, TxPurpose::kIndirect, transaction.handle, static_cast<int8_t>(index), security) !=
       Error::kNone) {
     transaction.inFlight = false;  // the device will poll again
+    ScheduleIndirectExpiry();      // its expiry counts again
   }
 }
 

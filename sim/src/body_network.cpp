@@ -28,6 +28,11 @@ namespace {
 constexpr TimeUs kPositionUpdateUs = 10000;  // node positions and host-link delivery every 10 ms
 constexpr TimeUs kCoordinatorFormUs = 500000;  // nodes are switched on after the network formed
 constexpr TimeUs kJoinStaggerUs = 29000;
+// mac_mode bsn: one association at a time through the 7.68 ms CAP (request,
+// macResponseWaitTime 491.52 ms, poll, response, network key, all in CAPs
+// 61.44 ms apart); 29 ms apart, their frames queue up at the coordinator,
+// responses miss the device's wait and the nodes retry for seconds.
+constexpr TimeUs kBsnJoinStaggerUs = 300000;
 constexpr uint64_t kCoordinatorIeee = 0x00124b0000c00001ULL;
 constexpr uint64_t kNodeIeeeBase = 0x00124b0000a00000ULL;
 // Path loss that stands for "no link" during a blackout fault.
@@ -230,6 +235,7 @@ struct BodyNetwork::Impl {
     nodeConfig.app.algorithm = spec.algorithm;
     nodeConfig.app.label = spec.label.c_str();
     nodeConfig.frameCounterStore = flash[aIndex].get();  // survives a reboot, as flash does
+    nodeConfig.bsnSlots = config.macMode == BodyMacMode::kBsn;
     const double t = static_cast<double>(scheduler.Now()) * 1e-6;
     auto node = std::make_unique<NodeDevice>(scheduler, medium, ToPhy(truths[aIndex]->Position(t)), *truths[aIndex],
                                              nodeConfig);
@@ -253,8 +259,11 @@ struct BodyNetwork::Impl {
   void StartCoordinator() {
     coordinator::CoordinatorDeviceSecurity security;
     security.frameCounterStore = &coordinatorFlash;  // a restart resumes above every counter sent
+    coordinator::CoordinatorBsnConfig bsn;
+    bsn.schedule = config.bsnSchedule;
     coordinator = std::make_unique<coordinator::CoordinatorDevice>(
-        scheduler, *coordinatorRadio, scheduler.CreateRng(1), scheduler.CreateRng(2), kCoordinatorIeee, sink, security);
+        scheduler, *coordinatorRadio, scheduler.CreateRng(1), scheduler.CreateRng(2), kCoordinatorIeee, sink, security,
+        config.macMode == BodyMacMode::kBsn ? &bsn : nullptr);
     coordinator::CoordinatorConfig coordinatorConfig;
     coordinatorConfig.nlme.channelMask = ChannelMask(config);
     // After a restart it comes back on the network it saved (as firmware
@@ -270,13 +279,15 @@ struct BodyNetwork::Impl {
     }
   }
 
-  // Nodes are switched on 29 ms apart (spreads their 200 ms batch phases),
-  // each retrying its join until it succeeds.
+  // Nodes are switched on 29 ms apart (spreads their 200 ms batch phases;
+  // 300 ms with mac_mode bsn), each retrying its join until it succeeds.
   void HandleJoinTimer() {
     if (nextJoin >= nodes.size()) return;
     if (nodes[nextJoin]) IgnoreError(nodes[nextJoin]->Join());
     ++nextJoin;
-    if (nextJoin < nodes.size()) joinTimer.StartIn(kJoinStaggerUs);
+    if (nextJoin < nodes.size()) {
+      joinTimer.StartIn(config.macMode == BodyMacMode::kBsn ? kBsnJoinStaggerUs : kJoinStaggerUs);
+    }
   }
 
   void AddFault(const FaultConfig& aFault) {
@@ -362,13 +373,34 @@ struct BodyNetwork::Impl {
   // Moves the radios with the body and hands the host-link bytes on.
   void HandleTick() {
     const double t = static_cast<double>(scheduler.Now()) * 1e-6;
-    if (coordinator && coordinator->App().IsFormed()) airtime.SetChannel(coordinator->App().Channel());
+    if (coordinator && coordinator->App().IsFormed()) {
+      airtime.SetChannel(coordinator->App().Channel());
+      networkEpoch = scheduler.Now() - coordinator->App().NetworkTime();
+    }
+    AdmitStreams();
     coordinatorRadio->SetPosition(ToPhy(coordinatorTruth.Position(t)));
     for (size_t i = 0; i < nodes.size(); ++i) {
       if (nodes[i]) nodes[i]->Radio().SetPosition(ToPhy(truths[i]->Position(t)));
     }
     Deliver();
     tick.StartIn(kPositionUpdateUs);
+  }
+
+  // mac_mode bsn: a node that is ready asks for its stream and the
+  // coordinator's schedule answers (admission as a call across the sim).
+  void AdmitStreams() {
+    if (!coordinator || coordinator->BsnStreams() == nullptr) return;
+    for (const std::unique_ptr<NodeDevice>& node : nodes) {
+      if (!node || !node->WantsStream()) continue;
+      node->HandleStreamAnswer(coordinator->BsnStreams()->Admit(node->ShortAddress(), node->StreamAsk()));
+    }
+  }
+
+  // A sample's stamp in virtual time: nonbeacon nodes stamp their own
+  // clock (virtual time plus their crystal error), BSN nodes the
+  // coordinator's network time (virtual time since it formed).
+  TimeUs StampToVirtual(TimeUs aStamp) const {
+    return config.macMode == BodyMacMode::kBsn ? aStamp + networkEpoch : aStamp;
   }
 
   void Deliver() {
@@ -388,18 +420,19 @@ struct BodyNetwork::Impl {
       ++d.lost;
       return;
     }
-    d.samples.push_back({sample->header.networkTimeUs, ToEigen(sample->quaternion)});
+    const TimeUs stamp = StampToVirtual(sample->header.networkTimeUs);
+    d.samples.push_back({stamp, ToEigen(sample->quaternion)});
     // How far the stamp is from the true time the sample was taken: the
-    // node's crystal error accumulated since it was powered.
+    // node's crystal error accumulated since it was powered (a nonbeacon
+    // node's stamp is its own clock's reading at the sample).
     for (const std::unique_ptr<NodeDevice>& node : nodes) {
+      if (config.macMode == BodyMacMode::kBsn) break;  // stamped by the coordinator's restorer (see docs)
       if (!node || !node->IsJoined() || node->ShortAddress() != sample->header.shortAddress) continue;
-      const TimeUs stamp = sample->header.networkTimeUs;
       const TimeUs error = stamp - node->LocalClock().ToTrue(stamp);
       d.maxClockErrorUs = std::max<int64_t>(d.maxClockErrorUs, error < 0 ? -error : error);
     }
-    // Latency: host receive time (virtual) minus the sample's network time
-    // (the nodes' network clocks run on the virtual time base).
-    d.latencyMs.push_back(static_cast<double>(scheduler.Now() - sample->header.networkTimeUs) * 1e-3);
+    // Latency: host receive time (virtual) minus the sample's time.
+    d.latencyMs.push_back(static_cast<double>(scheduler.Now() - stamp) * 1e-3);
   }
 
   BodyNetworkResult Summarise();
@@ -433,12 +466,14 @@ struct BodyNetwork::Impl {
   Timer tick;
   Timer joinTimer;
   size_t nextJoin = 0;
+  TimeUs networkEpoch = 0;  // virtual time at network time 0 (when the coordinator formed)
   bool finished = false;
   std::chrono::steady_clock::time_point wallStart = std::chrono::steady_clock::now();
 };
 
 BodyNetworkResult BodyNetwork::Impl::Summarise() {
   BodyNetworkResult result;
+  result.macMode = config.macMode == BodyMacMode::kBsn ? "bsn" : "nonbeacon";
   const int64_t fromUs = static_cast<int64_t>(config.kneeFromSeconds * 1e6);
   std::map<std::string, size_t> byLabel;
   std::vector<double> allLatencies;
@@ -462,6 +497,20 @@ BodyNetworkResult BodyNetwork::Impl::Summarise() {
       r.samplesExpected += nodes[i]->App().GetCounters().samplesTaken;
       r.framesSent += FramesSent(nodes[i]->App().GetCounters());
       r.macRetries += nodes[i]->Mac().Counters().txRetries;
+      if (config.macMode == BodyMacMode::kBsn) {
+        const mac::BsnDeviceCounters& slots = nodes[i]->SlotLink().DeviceCounters();
+        r.slotFrames = slots.sent;
+        r.slotRetransmissions = slots.retransmitted;
+        r.framesSent += slots.sent + slots.spareBatches;  // retransmissions are copies, spare batches new
+        switch (nodes[i]->StreamState()) {
+          case NodeStreamState::kNotAsked: r.stream = "not_asked"; break;
+          case NodeStreamState::kAdmitted:
+            r.stream = "admitted";
+            r.bsnStream = nodes[i]->Admission().stream;
+            break;
+          case NodeStreamState::kRefused: r.stream = mac::BsnAdmissionStatusToString(nodes[i]->Admission().status); break;
+        }
+      }
     }
     const Decoded& d = decoded[r.shortAddress];
     r.samplesReceived = d.samples.size();

@@ -47,6 +47,15 @@ std::string FormatBodyNetworkText(const BodyNetworkResult& aResult) {
     clocks += line;
   }
   if (!clocks.empty()) out << "crystals: " << clocks << "\n";
+  if (aResult.macMode == "bsn") {
+    // Which node streams in which BSN slot, and why one does not.
+    std::string streams;
+    for (const BodyNodeResult& n : aResult.nodes) {
+      const std::string state = n.bsnStream >= 0 ? "stream " + std::to_string(n.bsnStream) : n.stream;
+      streams += (streams.empty() ? "" : ", ") + n.label + " " + state;
+    }
+    out << "bsn schedule: " << streams << "\n";
+  }
   return out.str();
 }
 
@@ -65,9 +74,14 @@ std::string FormatBodyNetworkJson(const BodyNetworkResult& aResult) {
         << ",\"lqi\":" << (n.hasLink ? std::to_string(n.lqi) : "null")
         << ",\"rms_roll_deg\":" << JsonNumber(n.rmsRollDeg) << ",\"rms_pitch_deg\":" << JsonNumber(n.rmsPitchDeg)
         << ",\"rms_yaw_deg\":" << JsonNumber(n.rmsYawDeg) << ",\"crystal_ppm\":" << JsonNumber(n.crystalPpm)
-        << ",\"clock_error_ms\":" << JsonNumber(n.maxClockErrorMs) << "}";
+        << ",\"clock_error_ms\":" << JsonNumber(n.maxClockErrorMs);
+    if (aResult.macMode == "bsn") {
+      out << ",\"stream\":" << JsonString(n.stream) << ",\"bsn_stream\":" << n.bsnStream
+          << ",\"slot_frames\":" << n.slotFrames << ",\"slot_retransmissions\":" << n.slotRetransmissions;
+    }
+    out << "}";
   }
-  out << "],\"network\":{\"frames_sent\":" << aResult.framesSent << ",\"frames_delivered\":" << aResult.framesDelivered
+  out << "],\"network\":{\"mac_mode\":" << JsonString(aResult.macMode) << ",\"frames_sent\":" << aResult.framesSent << ",\"frames_delivered\":" << aResult.framesDelivered
       << ",\"samples_expected\":" << aResult.samplesExpected << ",\"samples_delivered\":" << aResult.samplesReceived
       << ",\"delivery_ratio\":" << JsonNumber(aResult.deliveryRatio)
       << ",\"latency_mean_ms\":" << JsonNumber(aResult.latencyMeanMs)

@@ -469,6 +469,7 @@ void ReadBody(TableReader& aTop, const Context& aContext, Scenario& aScenario) {
   aTop.Integer("rate", 10, 200, body.rate);
   aTop.Integer("tx_power_dbm", -30, 10, body.txPowerDbm);
   aTop.Number("measure_from", 0.0, 1e6, body.measureFrom);
+  aTop.Choice("mac_mode", {"nonbeacon", "bsn"}, body.macMode);
   if (const toml::table* table = aTop.Table("body")) {
     TableReader reader(*table, "body", aContext);
     // Adult statures; the segment proportions (body_model.hpp) hold for adults.

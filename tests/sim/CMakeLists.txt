@@ -25,3 +25,6 @@ bsn_add_test(sim_body_presets_test SOURCES body_presets_test.cpp LIBS bsn_sim_bo
 add_test(NAME sim_serve_cli_test
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sim_serve_cli_test.py $<TARGET_FILE:bsn>)
 set_tests_properties(sim_serve_cli_test PROPERTIES LABELS unit)
+
+# lower-body-7 with mac_mode bsn: beacon-enabled PAN, samples in BSN slots.
+bsn_add_test(sim_body_bsn_test SOURCES body_bsn_test.cpp LIBS bsn_sim_body)

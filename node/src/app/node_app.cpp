@@ -242,6 +242,12 @@ size_t NodeApp::GetRawBatchCapacity() const {
 }
 
 void NodeApp::AppendOrientation(uint32_t aIndex, TimeUs aSampleTime, uint32_t aFlags) {
+  if (mOrientationSink != nullptr) {
+    const Eigen::Quaternionf q = mFilters.Get(mSettings.algorithm).GetQuaternion().normalized();
+    mOrientationSink->HandleOrientationSample(aIndex, mClock.ToNetworkTime(aSampleTime), q.w(), q.x(), q.y(), q.z(),
+                                              aFlags);
+    return;
+  }
   if (mSettings.representation == bsn_Representation_REPRESENTATION_QUATERNION_DELTA) {
     AppendOrientationDelta(aIndex, aSampleTime, aFlags);
     return;

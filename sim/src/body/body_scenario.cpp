@@ -41,6 +41,7 @@ BodyNetworkConfig BodyNetworkConfigFromScenario(const Scenario& aScenario) {
   config.body.heightM = body.heightM;
   config.coordinator = Placement{SegmentOf(body.coordinatorSegment), ToEigen(body.coordinatorOffset)};
   config.kneeFromSeconds = body.measureFrom;
+  config.macMode = body.macMode == "bsn" ? BodyMacMode::kBsn : BodyMacMode::kNonbeacon;
   for (size_t i = 0; i < body.nodes.size(); ++i) {
     const BodyNodeConfig& node = body.nodes[i];
     BodyNodeSpec spec;

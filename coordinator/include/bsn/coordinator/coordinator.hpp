@@ -54,6 +54,8 @@ constexpr size_t kRejoinHintSlots = 8;
 constexpr TimeUs kKeyRotationSendInterval = Milliseconds(10);
 constexpr uint8_t kKeyRotationRounds = 2;
 
+class CoordinatorBsnStreams;
+
 class Coordinator final : public nwk::NlmeObserver,
                           public nwk::ApsObserver,
                           public nwk::NwkCommandObserver,
@@ -103,6 +105,18 @@ class Coordinator final : public nwk::NlmeObserver,
 
   // Network time: microseconds since the network was formed (0 before).
   TimeUs NetworkTime() const;
+  // The network time at scheduler time aSchedulerTime (0 before formed).
+  TimeUs NetworkTimeAt(TimeUs aSchedulerTime) const { return mFormed ? aSchedulerTime - mFormedAt : 0; }
+
+  // The BSN streaming schedule of a beacon-enabled network
+  // (CoordinatorDevice sets it; null: nonbeacon). It starts when the
+  // network forms and releases the stream of a node that leaves.
+  void SetBsnStreams(CoordinatorBsnStreams* aStreams) { mBsn = aStreams; }
+  CoordinatorBsnStreams* BsnStreams() { return mBsn; }
+  // A batch that came in a BSN slot, restored to a standard
+  // OrientationDeltaBatch: forwarded to the host as a NodeFrame of the
+  // orientation_delta_batch cluster (aps_counter: the batch sequence).
+  void ForwardSlotBatch(uint16_t aShortAddress, uint8_t aSequence, ByteView aBatch, int8_t aRssiDbm, uint8_t aLqi);
   bool IsFormed() const { return mFormed; }
   uint8_t Channel() const { return mChannel; }
   uint16_t PanId() const { return mPanId; }
@@ -153,6 +167,7 @@ class Coordinator final : public nwk::NlmeObserver,
   Error SendCommand(uint16_t aShortAddress, ByteView aPayload);
   void HandleHostRecord(const app::HostLinkRecord& aRecord);
   void ForwardNodeFrame(const nwk::ApsDataIndication& aIndication);
+  void SendNodeFrame(bsn_NodeFrame& aFrame, ByteView aPayload);
   void SendAck(uint16_t aSequence, bsn_AckStatus aStatus);
   void SendEvent(bsn_CoordinatorEvent& aEvent);
   void SendStatus(bool aWithNodes);
@@ -169,6 +184,7 @@ class Coordinator final : public nwk::NlmeObserver,
   nwk::NwkDataService& mNwk;
   MacNwkAdapter& mMac;
   CoordinatorSecurity* mSecurity = nullptr;
+  CoordinatorBsnStreams* mBsn = nullptr;
   CoordinatorConfig mConfig;
   bool mStarted = false;
   bool mFormed = false;

@@ -4,10 +4,15 @@
 // one of these with its radio driver and UART sink; the simulator one per
 // simulated coordinator. Secure by default (docs/security.md): the MAC runs
 // the 802.15.4 security procedures with the network key (ENC-MIC-32) and
-// the coordinator admits only commissioned nodes.
+// the coordinator admits only commissioned nodes. With a BSN schedule
+// configured the PAN is beacon-enabled and streams in BSN slots
+// (coordinator_bsn_streams.hpp); without, a nonbeacon PAN.
 #pragma once
 
+#include <optional>
+
 #include "bsn/coordinator/coordinator.hpp"
+#include "bsn/coordinator/coordinator_bsn_streams.hpp"
 #include "bsn/coordinator/coordinator_security.hpp"
 #include "bsn/crypto/software_aes_engine.hpp"
 #include "bsn/coordinator/mac_nwk_adapter.hpp"
@@ -62,7 +67,8 @@ class CoordinatorDevice {
   // choice (two seeded streams in simulation).
   CoordinatorDevice(Scheduler& aScheduler, phy::Radio& aRadio, Rng aMacRng, Rng aNwkRng,
                     mac::ExtendedAddress aExtendedAddress, HostLinkSink& aSink,
-                    const CoordinatorDeviceSecurity& aSecurity = CoordinatorDeviceSecurity{})
+                    const CoordinatorDeviceSecurity& aSecurity = CoordinatorDeviceSecurity{},
+                    const CoordinatorBsnConfig* aBsn = nullptr)
       : mKeySource(aMacRng, aNwkRng),
         mSecurity(mAes, aSecurity.frameCounterStore),
         mMac(aScheduler, aRadio, aMacRng, aExtendedAddress, mAdapter),
@@ -90,6 +96,11 @@ class CoordinatorDevice {
       mSecurity.Bind(mAps, mApp, mNwk, mNlme);
       mNwk.SetDataObserver(&mSecurity);
     }
+    if (aBsn != nullptr) {
+      mAdapter.SetBeaconOrders(aBsn->schedule.beaconOrder, aBsn->schedule.superframeOrder);
+      mBsn.emplace(aScheduler, mMac, mApp, *aBsn);
+      mApp.SetBsnStreams(&*mBsn);
+    }
   }
   CoordinatorDevice(const CoordinatorDevice&) = delete;
   CoordinatorDevice& operator=(const CoordinatorDevice&) = delete;
@@ -100,6 +111,8 @@ class CoordinatorDevice {
   nwk::Nlme& Nlme() { return mNlme; }
   nwk::NwkDataService& Nwk() { return mNwk; }
   nwk::ApsDataService& Aps() { return mAps; }
+  // Null in a nonbeacon network.
+  CoordinatorBsnStreams* BsnStreams() { return mBsn ? &*mBsn : nullptr; }
   // Null when built with security disabled.
   CoordinatorSecurity* Security() { return mApp.Security(); }
   // kNone unless the security tables or frame counter could not be set up
@@ -122,6 +135,7 @@ class CoordinatorDevice {
   nwk::ApsDataService mAps;
   nwk::Nlme mNlme;
   Coordinator mApp;
+  std::optional<CoordinatorBsnStreams> mBsn;
 };
 
 }  // namespace bsn::coordinator

@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "bsn/mac/beacon/superframe_timing.hpp"
 #include "bsn/mac/mac.hpp"
 #include "bsn/nwk/mac_adapter.hpp"
 #include "bsn/nwk/mlme_sap.hpp"
@@ -101,6 +102,19 @@ class MacNwkAdapter final : public mac::MacUpper, public nwk::MlmeSap, public nw
   const AdapterCounters& Counters() const { return mCounters; }
   void SetScanDuration(uint8_t aDuration) { mScanDuration = aDuration; }
 
+  // Beacon-enabled PAN (docs/streaming.md, "Wiring into the body network").
+  // Coordinator: the network the NWK starts sends beacons with these orders
+  // (MLME-START with BO/SO; 15/15, the default, is a nonbeacon PAN).
+  void SetBeaconOrders(uint8_t aBeaconOrder, uint8_t aSuperframeOrder) {
+    mBeaconOrder = aBeaconOrder;
+    mSuperframeOrder = aSuperframeOrder;
+  }
+  // Device: before associating with a parent whose beacons say BO < 15 it
+  // tracks them (MLME-SYNC), so the association and every later frame go
+  // in the CAP with slotted CSMA-CA; after a SYNC-LOSS it searches again.
+  void SetTrackBeacons(bool aTrack) { mTrackBeacons = aTrack; }
+  bool TracksBeacons() const { return mTrackBeacons; }
+
   // nwk::MlmeSap.
   uint64_t ExtendedAddress() const override { return mMac->GetExtendedAddress(); }
   Error StartEdScan(uint32_t aChannelMask) override;
@@ -126,6 +140,7 @@ class MacNwkAdapter final : public mac::MacUpper, public nwk::MlmeSap, public nw
   void HandleMlmeCommStatusIndication(const mac::MacAddress& aDst, mac::Status aStatus) override;
   void HandleMlmeBeaconNotifyIndication(const mac::PanDescriptor& aPan, ByteView aBeaconPayload) override;
   void HandleMlmeScanConfirm(const mac::ScanConfirm& aConfirm) override;
+  void HandleMlmeSyncLossIndication(mac::Status aReason) override;
 
  private:
   // Outstanding MCPS-DATA requests, by handle, so a failed confirm can
@@ -151,6 +166,29 @@ class MacNwkAdapter final : public mac::MacUpper, public nwk::MlmeSap, public nw
   RxMetadata mCurrentRx;
   AdapterCounters mCounters;
   uint8_t mScanDuration = kDefaultScanDuration;
+  uint8_t mBeaconOrder = mac::kNonBeaconOrder;
+  uint8_t mSuperframeOrder = mac::kNonBeaconOrder;
+  bool mTrackBeacons = false;
+  // Beacon-enabled coordinators heard in scans (pan, short address), for
+  // SetTrackBeacons: the last kBeaconPans.
+  struct BeaconPan {
+    uint16_t panId = 0xffff;
+    uint16_t shortAddress = 0xffff;
+  };
+  static constexpr size_t kBeaconPans = 4;
+  BeaconPan mBeaconPans[kBeaconPans];
+  size_t mNextBeaconPan = 0;
+  bool SendsBeacons(uint16_t aPanId, uint16_t aShortAddress) const;
+  // Devices whose association response was delivered since their last
+  // association request: a second response queued for a retry of the same
+  // request expires later and must not free the child the first one made
+  // (a beacon-enabled PAN's slow CAP makes such retries common).
+  static constexpr size_t kAssociated = 8;
+  uint64_t mAssociated[kAssociated] = {};
+  size_t mNextAssociated = 0;
+  bool WasAssociated(uint64_t aDevice) const;
+  void SetAssociated(uint64_t aDevice, bool aAssociated);
+  void RememberBeaconPan(uint16_t aPanId, uint16_t aShortAddress);
   uint8_t mNextHandle = 0;
   uint16_t mHandleDst[kHandleSlots] = {};
   RetrySlot mRetry[kChannelAccessRetrySlots];

@@ -46,6 +46,13 @@ struct BodyNodeResult {
   uint64_t framesSent = 0;       // MAC data frames the node sent (retries not counted)
   uint64_t macRetries = 0;
   uint32_t reboots = 0;          // node_reboot faults applied
+  // mac_mode bsn: "admitted", the refusal (BsnAdmissionStatusToString:
+  // "superframe_full", "frame_too_long", ...) or "not_asked"; empty in a
+  // nonbeacon network. bsnStream: the admitted stream index (its data slot).
+  std::string stream;
+  int bsnStream = -1;
+  uint64_t slotFrames = 0;       // frames sent in its data slots
+  uint64_t slotRetransmissions = 0;  // frames sent in retransmission slots
   double crystalPpm = 0.0;       // the node's clock error as configured
   // Largest |decoded sample stamp - true time the sample was taken|: what
   // the crystal error did to the times the host sees (no TimeSync in a
@@ -64,6 +71,7 @@ struct BodyNodeResult {
 };
 
 struct BodyNetworkResult {
+  std::string macMode = "nonbeacon";  // or "bsn"
   std::vector<BodyNodeResult> nodes;
   uint64_t samplesExpected = 0;
   uint64_t samplesReceived = 0;

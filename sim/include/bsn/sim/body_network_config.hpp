@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "bsn/mac/beacon/bsn_admission.hpp"
 #include "bsn/node/fusion/fusion_types.hpp"
 #include "bsn/sim/body/body_model.hpp"
 #include "bsn/sim/body/motion_script.hpp"
@@ -18,6 +19,18 @@ namespace bsn::sim {
 
 // What a node streams (bsn.StreamMode of the application profile).
 enum class BodyStreamMode : uint8_t { kOrientation, kRaw, kBoth };
+
+// How the network shares the channel: a nonbeacon PAN (unslotted CSMA-CA,
+// every frame by APS) or a beacon-enabled PAN with the BSN streaming
+// schedule (docs/streaming.md, "Wiring into the body network"): nodes join
+// and talk in the CAP, orientation samples go in their BSN slots.
+enum class BodyMacMode : uint8_t { kNonbeacon, kBsn };
+
+inline mac::BsnScheduleConfig MakeBodyBsnSchedule() {
+  mac::BsnScheduleConfig schedule;
+  schedule.superframeOrder = 1;
+  return schedule;
+}
 
 struct BodyNodeSpec {
   std::string label;
@@ -59,6 +72,13 @@ struct BodyNetworkConfig {
   Placement coordinator{Segment::kPelvis, Eigen::Vector3d(-0.10, 0, 0.05)};
   // Knee error is measured after this time (fusion settled, walking).
   double kneeFromSeconds = 5.0;
+  BodyMacMode macMode = BodyMacMode::kNonbeacon;
+  // The schedule of mac_mode bsn: BO 2 (61.44 ms), 2 retransmission slots,
+  // unsecured slot frames, and SO 1, a 15.36 ms CAP (final CAP slot 7):
+  // joins, network keys and the nodes' reports share it (with SO 0's
+  // 7.68 ms CAP a coordinator's queue of key frames outlasted the nodes'
+  // association waits); the slot area still holds 24 slots at 50 Hz.
+  mac::BsnScheduleConfig bsnSchedule = MakeBodyBsnSchedule();
   // When set, the host link is written there as a .bsnrec (host time =
   // virtual time), as `bsn record` would write it.
   std::string recordPath;

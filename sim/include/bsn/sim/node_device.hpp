@@ -6,12 +6,17 @@
 // by default the node holds an install code, joins under the link key
 // derived from it and is given the network key by the coordinator it was
 // commissioned with (Coordinator::CommissionNode(ieee, InstallCode())).
+// BSN schedule (bsnSlots, docs/streaming.md "Wiring into the body
+// network"): the node tracks the coordinator's beacons from its
+// association on, its application runs on the beacon-disciplined network
+// clock, and once admitted its orientation samples go in its BSN slots.
 #pragma once
 
 #include <cstdint>
 #include <map>
 #include <vector>
 
+#include "bsn/coordinator/coordinator_bsn_streams.hpp"
 #include "bsn/coordinator/joiner_security.hpp"
 #include "bsn/coordinator/mac_nwk_adapter.hpp"
 #include "bsn/crypto/software_aes_engine.hpp"
@@ -22,6 +27,7 @@
 #include "bsn/node/app/mac_poll_hook.hpp"
 #include "bsn/node/app/node_app.hpp"
 #include "bsn/node/app/simulated_sensor_source.hpp"
+#include "bsn/node/app/slot_stream_link.hpp"
 #include "bsn/nwk/aps_data_service.hpp"
 #include "bsn/nwk/nlme.hpp"
 #include "bsn/nwk/nwk_data_service.hpp"
@@ -97,6 +103,32 @@ struct NodeDeviceConfig {
   // time from power-on (crystal_clock.hpp). The radio, MAC and NWK keep
   // true time. 0: the application runs on the true scheduler itself.
   double crystalPpm = 0.0;
+  // --- BSN schedule (issue 9) ---
+  bool bsnSlots = false;
+  // The batch size model the node states when it asks for its stream:
+  // header + first sample + (n - 1) * sample octets for n samples (the
+  // typical slot form, docs/streaming.md "Airtime per sample").
+  uint8_t bsnHeaderOctets = 6;
+  uint8_t bsnFirstSampleOctets = 6;
+  uint8_t bsnSampleOctets = 4;
+};
+
+// Where a node's BSN stream stands.
+enum class NodeStreamState : uint8_t {
+  kNotAsked,  // nonbeacon, or not joined / no sample yet
+  kAdmitted,  // streaming in its slots
+  kRefused,   // the coordinator refused the stream (NodeDevice::Admission() says why)
+};
+
+// The node's local clock as the MAC-side schedule link reads it: the
+// application's crystal time at a scheduler time.
+class CrystalTimeSource final : public mac::NetworkTimeSource {
+ public:
+  explicit CrystalTimeSource(const CrystalClock& aClock) : mClock(aClock) {}
+  TimeUs LocalTimeAt(TimeUs aSchedulerTime) const override { return mClock.ToLocal(aSchedulerTime); }
+
+ private:
+  const CrystalClock& mClock;
 };
 
 class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObserver {
@@ -114,10 +146,12 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
         mLocalClock(aScheduler, aConfig.crystalPpm),
         mLocalTruth(aTruth, mLocalClock),
         mSensors(mLocalTruth, aConfig.streamId + 2),
+        mLocalTime(mLocalClock),
+        mSlotLink(aScheduler, mRadio, mLocalTime),
         mPoll(mMac),
         mLink(mMac.Counters()),
-        mApp(aConfig.crystalPpm != 0.0 ? static_cast<Scheduler&>(mLocalClock) : aScheduler, mSensors, mUplink, mClock,
-             mBoard, &mLink, &mPoll),
+        mApp(aConfig.crystalPpm != 0.0 ? static_cast<Scheduler&>(mLocalClock) : aScheduler, mSensors, mUplink,
+             aConfig.bsnSlots ? static_cast<const node::NetworkClock&>(mSlotLink) : mClock, mBoard, &mLink, &mPoll),
         mRetryRng(aScheduler.CreateRng(aConfig.streamId + 3)),
         mRetryTimer(aScheduler, &Timer::Member<NodeDevice, &NodeDevice::HandleRetryTimer>, this),
         mKeySwitchTimer(aScheduler, &Timer::Member<NodeDevice, &NodeDevice::HandleKeySwitchTimer>, this) {
@@ -136,6 +170,18 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
     // of frames from a rogue) loses it.
     (void)mMac.MlmeSet(mac::PibAttribute::kMaxCsmaBackoffs, 5);
     (void)mMac.MlmeSet(mac::PibAttribute::kMaxBe, 5);
+    if (aConfig.bsnSlots) {
+      // macMaxFrameTotalWaitTime (7.4.2) counts CAP symbols in a
+      // beacon-enabled PAN; this Mac counts plain time, from the CSMA
+      // parameters. With macMaxBE 8 it is 83.6 ms, more than one beacon
+      // interval (61.44 ms at BO 2): an association response that must
+      // wait for the next CAP still arrives in time (with 5 it is 34 ms
+      // and every association ended NO_DATA).
+      (void)mMac.MlmeSet(mac::PibAttribute::kMaxBe, 8);
+      mAdapter.SetTrackBeacons(true);
+      mMac.SetScheduleClient(&mSlotLink);
+      mApp.SetOrientationSink(&mSlotLink.Source());
+    }
     if (!aConfig.hasInstallCode) MakeSimulatedInstallCode(aConfig.ieeeAddress, mConfig.installCode);
     if (aConfig.security != NodeSecurityMode::kNone) {
       mSecurityStatus = aConfig.security == NodeSecurityMode::kInstallCode
@@ -178,6 +224,44 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
   // The application's clock (crystal_clock.hpp).
   const CrystalClock& LocalClock() const { return mLocalClock; }
 
+  // --- BSN schedule ---
+  const node::SlotStreamLink& SlotLink() const { return mSlotLink; }
+  NodeStreamState StreamState() const { return mStreamState; }
+  // The coordinator's answer to the last stream request.
+  const mac::BsnAdmission& Admission() const { return mAdmission; }
+  // Joined, running, its clock on the beacons and a sample to state the
+  // sampling phase from, but no stream yet.
+  bool WantsStream() const {
+    return mConfig.bsnSlots && mJoined && mApp.IsStarted() && mStreamState == NodeStreamState::kNotAsked &&
+           mSlotLink.IsClockSynchronised() && mSlotLink.Source().Buffered() > 0;
+  }
+  // What the node asks for: its rate, its batch size model, the network
+  // time of its sample index 0.
+  coordinator::BsnStreamAsk StreamAsk() const {
+    coordinator::BsnStreamAsk ask;
+    ask.request.rateHz = mApp.GetRateHz();
+    ask.request.headerOctets = mConfig.bsnHeaderOctets;
+    ask.request.firstSampleOctets = mConfig.bsnFirstSampleOctets;
+    ask.request.sampleOctets = mConfig.bsnSampleOctets;
+    (void)mSlotLink.Source().Sample0TimeUs(ask.sample0TimeUs);  // WantsStream: a sample is buffered
+    return ask;
+  }
+  // The coordinator's answer: stream in the slots of the admitted stream,
+  // or stay silent in the slot area (the samples are not sent).
+  void HandleStreamAnswer(const mac::BsnAdmission& aAdmission) {
+    mAdmission = aAdmission;
+    if (aAdmission.status != mac::BsnAdmissionStatus::kAdmitted) {
+      mStreamState = NodeStreamState::kRefused;
+      return;
+    }
+    mStreamState = NodeStreamState::kAdmitted;
+    mac::BsnDeviceConfig device;
+    device.panId = mMac.Pib().panId;
+    device.shortAddress = mShortAddress;
+    device.stream = aAdmission.stream;
+    mSlotLink.StartStream(device, mApp.GetSamplePeriodUs());
+  }
+
   // nwk::NlmeObserver: the application runs while joined.
   void HandleNetworkFormed(Error) override {}
   void HandleJoined(Error aStatus, uint16_t aShortAddress, bool) override {
@@ -188,6 +272,10 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
     }
     mJoined = true;
     mShortAddress = aShortAddress;
+    // The coordinator released the stream when the node left or rejoined
+    // (it may have rejoined elsewhere): ask again.
+    mSlotLink.StopStream();
+    mStreamState = NodeStreamState::kNotAsked;
     mPoll.SetParent(mNlme.ParentAddress());
     mLink.SetParent(mNlme.ParentAddress());
     if (mConfig.security == NodeSecurityMode::kNone) {
@@ -208,6 +296,8 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
   void HandleLeft(bool aRejoin) override {
     mJoined = false;
     mApp.Stop();
+    mSlotLink.StopStream();
+    mStreamState = NodeStreamState::kNotAsked;
     // Told to leave and rejoin (e.g. by a coordinator that restarted): join again.
     if (aRejoin && mWantJoined) mRetryTimer.StartIn(kRetryMinUs + static_cast<TimeUs>(mRetryRng.Uniform(kRetrySpreadUs)));
   }
@@ -240,6 +330,8 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
   CrystalClock mLocalClock;
   LocalTimeTruth mLocalTruth;
   node::SimulatedSensorSource mSensors;
+  CrystalTimeSource mLocalTime;
+  node::SlotStreamLink mSlotLink;  // BSN schedule: attached to the Mac only with bsnSlots
   node::LocalNetworkClock mClock;
   SimBoard mBoard;
   node::MacPollHook mPoll;
@@ -250,6 +342,8 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
   Timer mKeySwitchTimer;  // Sleepy node: the held next key becomes current (HandleNextKeyHeld).
   Error mSettingsStatus = Error::kNone;
   Error mSecurityStatus = Error::kNone;
+  NodeStreamState mStreamState = NodeStreamState::kNotAsked;
+  mac::BsnAdmission mAdmission;
   bool mWantJoined = false;
   uint32_t mJoinFailures = 0;
   bool mJoined = false;

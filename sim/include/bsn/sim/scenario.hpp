@@ -105,6 +105,9 @@ struct BodyScenarioConfig {
   int txPowerDbm = 0;    // coordinator and nodes
   double heightM = 1.75; // [body] height_m
   double measureFrom = 5.0;  // s: orientation and knee errors from here on
+  // "nonbeacon" (unslotted CSMA-CA) or "bsn" (beacon-enabled PAN, samples
+  // in BSN schedule slots: docs/streaming.md, "Wiring into the body network").
+  std::string macMode = "nonbeacon";
   std::string coordinatorSegment = "pelvis";
   Vec3 coordinatorOffset{-0.10, 0.0, 0.05};
   std::vector<BodyNodeConfig> nodes;

@@ -79,6 +79,11 @@ class NodeApp {
   void Stop();
   bool IsStarted() const { return mStarted; }
 
+  // Orientation samples go to aSink, one by one, instead of into the
+  // application's batches (a node streaming in BSN slots); nullptr: back
+  // to the batches. Raw batches are not affected.
+  void SetOrientationSink(OrientationSampleSink* aSink) { mOrientationSink = aSink; }
+
   // The ASDU of a Command cluster frame from the coordinator.
   void HandleCommand(ByteView aPayload);
   // NodeInfo on request (and after a label change).
@@ -151,6 +156,7 @@ class NodeApp {
   NodeBoard& mBoard;
   const LinkStatus* mLinkStatus;
   PollHook* mPollHook;
+  OrientationSampleSink* mOrientationSink = nullptr;
 
   NodeAppSettings mSettings;
   char mLabel[16] = {};

@@ -36,6 +36,21 @@ class NetworkClock {
   virtual uint64_t ToNetworkTime(TimeUs aLocalTime) const = 0;
 };
 
+// Where orientation samples go when the node streams in BSN schedule slots
+// (docs/streaming.md, "Wiring into the body network") instead of in the
+// application's own APS batches: one call per fused sample.
+class OrientationSampleSink {
+ protected:
+  ~OrientationSampleSink() = default;
+
+ public:
+  // aIndex as first_sample_index counts it (every sample period since the
+  // start, read or not), aNetworkTimeUs the sample's network time, aFlags
+  // bsn.OrientationFlag bits of this sample.
+  virtual void HandleOrientationSample(uint32_t aIndex, uint64_t aNetworkTimeUs, float aW, float aX, float aY,
+                                       float aZ, uint32_t aFlags) = 0;
+};
+
 // The radio side of an rx-off-when-idle end device: the wiring forwards
 // RequestPoll to MLME-POLL.request towards the parent (802.15.4-2006
 // 7.1.16.1), whose answer brings any pending command frame.

@@ -1,0 +1,79 @@
+// CoordinatorBsnStreams: the BSN schedule inside the coordinator device.
+#include "bsn/coordinator/coordinator_bsn_streams.hpp"
+
+#include "bsn/app/frame_budget.hpp"
+#include "bsn/coordinator/coordinator.hpp"
+
+namespace bsn::coordinator {
+
+CoordinatorBsnStreams::CoordinatorBsnStreams(Scheduler& aScheduler, mac::Mac& aMac, Coordinator& aApp,
+                                             const CoordinatorBsnConfig& aConfig)
+    : mScheduler(aScheduler), mApp(aApp), mConfig(aConfig) {
+  aMac.SetBeaconContent(this);
+  aMac.SetBeaconTimeSource(this);
+  aMac.SetScheduleClient(this);
+}
+
+void CoordinatorBsnStreams::Start(mac::PanId aPanId) {
+  mSchedule.reset();
+  mSchedule.emplace(mScheduler, aPanId, mConfig.schedule, *this);
+  for (mac::BsnSlotBatchRestorer& restorer : mRestorers) restorer = mac::BsnSlotBatchRestorer{};
+}
+
+mac::BsnAdmission CoordinatorBsnStreams::Admit(mac::ShortAddress aAddress, const BsnStreamAsk& aAsk) {
+  mac::BsnAdmission result;
+  if (!mSchedule) return result;  // kInvalidRequest: no schedule yet
+  if (mSchedule->Plan().StreamOf(aAddress) != mac::kBsnNoOwner) IgnoreError(mSchedule->Release(aAddress));
+  result = mSchedule->Admit(aAddress, aAsk.request);
+  if (result.status != mac::BsnAdmissionStatus::kAdmitted) {
+    ++mCounters.refused;
+    return result;
+  }
+  ++mCounters.admitted;
+  mRestorers[result.stream] = mac::BsnSlotBatchRestorer{};
+  const uint32_t period = (1000000u + aAsk.request.rateHz / 2u) / aAsk.request.rateHz;
+  mRestorers[result.stream].Configure(period, aAsk.sample0TimeUs);
+  return result;
+}
+
+void CoordinatorBsnStreams::Release(mac::ShortAddress aAddress) {
+  if (mSchedule) IgnoreError(mSchedule->Release(aAddress));
+}
+
+bool CoordinatorBsnStreams::HandleScheduleRxFrame(const phy::RxFrame& aFrame) {
+  if (!mSchedule) return false;
+  mLastRssiDbm = aFrame.rssiDbm;
+  mLastLqi = aFrame.lqi;
+  return mSchedule->HandleRxFrame(aFrame);
+}
+
+void CoordinatorBsnStreams::HandleBatch(uint8_t aStream, mac::ShortAddress aAddress, uint8_t aSequence,
+                                        ByteView aMsdu) {
+  uint8_t full[app::kMaxAppPayload];
+  uint16_t length = 0;
+  mac::BsnSlotBatchHeader header;
+  if (mRestorers[aStream].Restore(aMsdu, MutableByteView(full, sizeof(full)), length, header) != Error::kNone) {
+    ++mCounters.restoreFailures;  // The host sees the gap in the sample indices.
+    return;
+  }
+  ++mCounters.batchesForwarded;
+  mApp.ForwardSlotBatch(aAddress, aSequence, ByteView(full, length), mLastRssiDbm, mLastLqi);
+}
+
+void CoordinatorBsnStreams::HandleBatchesLost(uint8_t aStream, uint8_t, uint8_t aCount) {
+  mCounters.batchesLost += aCount;
+  mRestorers[aStream].MarkLost();  // The node's next batch carries its index again.
+}
+
+void CoordinatorBsnStreams::UpdateBeacon(mac::BeaconFields& aFields) {
+  if (mSchedule) mSchedule->UpdateBeacon(aFields);
+}
+
+Error CoordinatorBsnStreams::WriteBeaconPayload(MutableByteView aOut, uint8_t& aLength) {
+  aLength = 0;
+  return mSchedule ? mSchedule->WriteBeaconPayload(aOut, aLength) : Error::kNone;
+}
+
+TimeUs CoordinatorBsnStreams::LocalTimeAt(TimeUs aSchedulerTime) const { return mApp.NetworkTimeAt(aSchedulerTime); }
+
+}  // namespace bsn::coordinator

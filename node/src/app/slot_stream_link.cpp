@@ -1,0 +1,40 @@
+// SlotStreamLink: beacons to the network clock and the stream device.
+#include "bsn/node/app/slot_stream_link.hpp"
+
+namespace bsn::node {
+
+SlotStreamLink::SlotStreamLink(Scheduler& aScheduler, phy::Radio& aRadio, const mac::NetworkTimeSource& aLocalClock)
+    : mScheduler(aScheduler), mRadio(aRadio), mLocalClock(aLocalClock) {}
+
+void SlotStreamLink::StartStream(const mac::BsnDeviceConfig& aConfig, uint32_t aSamplePeriodUs) {
+  mSource.SetRingDropCounter(nullptr);
+  mDevice.reset();
+  mDevice.emplace(mScheduler, mRadio, mSource);
+  mDevice->Configure(aConfig);
+  mSource.StartStream(aSamplePeriodUs, &mDevice->Counters().overflow);
+  mStreaming = true;
+}
+
+void SlotStreamLink::StopStream() {
+  mStreaming = false;
+  if (mDevice) mDevice->Stop();
+}
+
+void SlotStreamLink::HandleTrackedBeacon(const mac::TrackedBeacon& aBeacon) {
+  TimeUs networkTime = 0;
+  if (mac::ParseBeaconTimestamp(aBeacon.payload, networkTime) == Error::kNone) {
+    mDiscipline.AddSync(mLocalClock.LocalTimeAt(aBeacon.sfdTime), networkTime);
+  }
+  if (mStreaming) mDevice->HandleBeacon(aBeacon);
+}
+
+bool SlotStreamLink::HandleScheduleTxDone(Error aStatus, TimeUs aSfdTime) {
+  return mStreaming && mDevice->HandleTxDone(aStatus, aSfdTime);
+}
+
+uint64_t SlotStreamLink::ToNetworkTime(TimeUs aLocalTime) const {
+  const TimeUs network = mDiscipline.IsSynchronised() ? mDiscipline.NetworkTime(aLocalTime) : aLocalTime;
+  return static_cast<uint64_t>(network < 0 ? 0 : network);
+}
+
+}  // namespace bsn::node

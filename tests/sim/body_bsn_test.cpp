@@ -1,0 +1,134 @@
+// lower-body-7 with mac_mode bsn (docs/streaming.md, "Wiring into the body
+// network"): a beacon-enabled PAN, nodes joining in the CAP, every node's
+// orientation samples in its BSN slots, rebuilt by the coordinator into
+// standard batches and decoded by the host SDK as in the nonbeacon run;
+// same seed, same bytes; a stream the superframe cannot carry is refused
+// with the schedule's status and sends nothing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "bsn/host/decoder.hpp"
+#include "bsn/sim/body_network.hpp"
+#include "bsn/sim/node_device.hpp"
+
+namespace bsn::sim {
+namespace {
+
+constexpr double kKneeRmsLimitDeg = 3.0;
+
+// The body stands 6 s (every node joins and is admitted while it stands,
+// as the nonbeacon run's nodes are by 1 s), then walks.
+BodyNetworkConfig BsnWalk(uint64_t aSeed, double aSeconds) {
+  BodyNetworkConfig config = LowerBody7Preset();
+  config.macMode = BodyMacMode::kBsn;
+  config.seed = aSeed;
+  config.seconds = aSeconds;
+  config.standSeconds = 6.0;
+  config.kneeFromSeconds = 8.0;
+  return config;
+}
+
+// Per node, the sample indices the host decoded (lost slots flagged apart).
+struct HostView {
+  std::map<uint16_t, std::vector<uint64_t>> indices;
+  std::map<uint16_t, uint64_t> lost;
+  std::map<uint16_t, std::set<uint16_t>> clusters;
+};
+
+HostView Decode(const std::vector<uint8_t>& aBytes) {
+  HostView view;
+  host::HostLinkDecoder decoder([&](const host::Event& aEvent) {
+    if (const auto* sample = std::get_if<host::OrientationSample>(&aEvent)) {
+      if (sample->header.flags & host::kSampleLost) {
+        ++view.lost[sample->header.shortAddress];
+      } else {
+        view.indices[sample->header.shortAddress].push_back(sample->header.sampleIndex);
+      }
+    }
+  });
+  decoder.Feed(0, ByteView(aBytes.data(), aBytes.size()));
+  return view;
+}
+
+TEST(BodyBsnTest, LowerBody7WalkingStreamsEverySampleInSlots) {
+  const BodyNetworkConfig config = BsnWalk(7, 16.0);
+  const BodyNetworkResult result = RunBodyNetwork(config);
+  std::printf("%s", FormatBodyNetworkText(result).c_str());
+  ASSERT_EQ(result.nodes.size(), 7u);
+  EXPECT_EQ(result.macMode, "bsn");
+  const HostView host = Decode(result.hostLinkBytes);
+  // One beacon interval of samples may still be on its way at the end.
+  const uint64_t inFlight = static_cast<uint64_t>(std::ceil(config.rateHz * 0.06144)) + 1;
+  uint64_t taken = 0, delivered = 0;
+  std::set<int> streams;
+  for (const BodyNodeResult& node : result.nodes) {
+    EXPECT_TRUE(node.joined) << node.label;
+    EXPECT_EQ(node.stream, "admitted") << node.label;
+    streams.insert(node.bsnStream);
+    EXPECT_GT(node.slotFrames, 100u) << node.label;  // the samples came in slots, not by APS
+    EXPECT_EQ(node.samplesLost, 0u) << node.label;
+    const std::vector<uint64_t>& indices = host.indices.at(node.shortAddress);
+    ASSERT_FALSE(indices.empty()) << node.label;
+    // Every sample from the node's first on, once and in order.
+    EXPECT_EQ(indices.front(), 0u) << node.label;
+    for (size_t i = 1; i < indices.size(); ++i) ASSERT_EQ(indices[i], indices[i - 1] + 1) << node.label;
+    EXPECT_GE(node.samplesReceived + inFlight, node.samplesExpected) << node.label;
+    EXPECT_GT(node.samplesExpected, 10u * config.rateHz) << node.label;  // streaming since before 6 s
+    taken += node.samplesExpected - std::min<uint64_t>(inFlight, node.samplesExpected);
+    delivered += std::min<uint64_t>(node.samplesReceived, node.samplesExpected - inFlight);
+    // The schedule's latency: a batch waits at most one beacon interval for its slot.
+    EXPECT_LT(node.latencyP99Ms, 100.0) << node.label;
+    EXPECT_TRUE(node.hasLink) << node.label;
+  }
+  EXPECT_EQ(streams.size(), 7u);  // seven different slots
+  EXPECT_GE(static_cast<double>(delivered) / static_cast<double>(taken), 0.999);
+  EXPECT_GT(result.kneePairsLeft, 300u);
+  EXPECT_GT(result.kneePairsRight, 300u);
+  EXPECT_LE(result.kneeRmsErrorLeftDeg, kKneeRmsLimitDeg);
+  EXPECT_LE(result.kneeRmsErrorRightDeg, kKneeRmsLimitDeg);
+}
+
+TEST(BodyBsnTest, SameSeedSameBytesOtherSeedOtherBytes) {
+  const BodyNetworkResult a = RunBodyNetwork(BsnWalk(11, 7.0));
+  const BodyNetworkResult b = RunBodyNetwork(BsnWalk(11, 7.0));
+  const BodyNetworkResult c = RunBodyNetwork(BsnWalk(12, 7.0));
+  ASSERT_GT(a.hostLinkBytes.size(), 10000u);
+  EXPECT_EQ(a.hostLinkBytes, b.hostLinkBytes);
+  EXPECT_NE(a.hostLinkBytes, c.hostLinkBytes);
+}
+
+// 200 Hz: the stated model's 13-sample batch (6 + 6 + 4 * 12 = 60 octets)
+// needs a 2 624 us slot; after the 15.36 ms CAP the slot area holds 17 of
+// them, 12 reserved for retransmissions, so 5 data slots: the 6th and 7th
+// nodes to ask are refused (superframe_full) and send nothing in slots.
+TEST(BodyBsnTest, StreamTheSuperframeCannotCarryIsRefused) {
+  BodyNetworkConfig config = BsnWalk(3, 5.5);
+  config.rateHz = 200;
+  config.bsnSchedule.retxSlots = 12;
+  const BodyNetworkResult result = RunBodyNetwork(config);
+  std::printf("%s", FormatBodyNetworkText(result).c_str());
+  size_t admitted = 0, refused = 0;
+  for (const BodyNodeResult& node : result.nodes) {
+    ASSERT_TRUE(node.joined) << node.label;
+    if (node.stream == "admitted") {
+      ++admitted;
+      EXPECT_GT(node.samplesReceived, 0u) << node.label;
+    } else {
+      ++refused;
+      EXPECT_EQ(node.stream, "superframe_full") << node.label;
+      EXPECT_EQ(node.slotFrames, 0u) << node.label;
+      EXPECT_EQ(node.samplesReceived, 0u) << node.label;
+    }
+  }
+  EXPECT_EQ(admitted, 5u);
+  EXPECT_EQ(refused, 2u);
+  EXPECT_NE(FormatBodyNetworkText(result).find("superframe_full"), std::string::npos);  // the user sees why
+}
+
+}  // namespace
+}  // namespace bsn::sim
