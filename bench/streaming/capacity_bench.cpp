@@ -270,7 +270,7 @@ BsnScheduleConfig BsnConfigFor(const CapacityRun& aRun) {
   config.beaconOrder = aRun.beaconOrder;
   config.secured = aRun.secured;
   config.standardIfs = aRun.standardIfs;
-  config.retxSlots = RetxSlotsFor(aRun.frameErrorRate);
+  config.retxSlots = aRun.retxSlots >= 0 ? static_cast<uint8_t>(aRun.retxSlots) : RetxSlotsFor(aRun.frameErrorRate);
   return config;
 }
 

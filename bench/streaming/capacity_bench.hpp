@@ -74,6 +74,7 @@ struct CapacityRun {
   uint64_t seed = 1;
   uint8_t beaconOrder = 2;  // bsn
   bool standardIfs = false;  // bsn: aTurnaroundTime after each slot frame (true: LIFS)
+  int retxSlots = -1;        // bsn: retransmission slots; -1: 2 at frame error <= 2 %, else 4
   bool tunedCsma = false;   // nonbeacon: macMaxCSMABackoffs 5, macMaxBE 8, macMaxFrameRetries 7
   BatchSizeModel size = DeltaBatchMeasured();
 };

@@ -3,7 +3,8 @@
 //                    synthetic slot-form model with 1 batch in 30 at the worst case, the typical delta batch with
 //                    its full header, or every batch at the full delta batch's worst case, instead of the measured
 //                    full-body walking trace) [--lower-body] (the lower-body-7 trace) [--admit p50|p90|p99]
-//                    [--mode bsn|nonbeacon --rate HZ --fer P --nodes N [--bo 1|2] [--secured]]  (one run)
+//                    [--mode bsn|nonbeacon|gts --rate HZ --fer P --nodes N [--bo 1|2] [--lifs] [--retx R]
+//                    [--secured]]  (one run; --retx: the bsn schedule's retransmission slots, default 2 or 4)
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -66,6 +67,8 @@ int main(int aArgc, char** aArgv) {
       one.tunedCsma = true;
     } else if (arg == "--turnaround-gap") {
       one.standardIfs = false;
+    } else if (arg == "--retx" && hasValue) {
+      one.retxSlots = std::atoi(aArgv[++i]);
     } else if (arg == "--bo" && hasValue) {
       one.beaconOrder = static_cast<uint8_t>(std::atoi(aArgv[++i]));
     } else if (arg == "--secured") {
@@ -76,7 +79,7 @@ int main(int aArgc, char** aArgv) {
                  : mode == "gts"     ? bsn::bench::StreamMacMode::kGts
                                      : bsn::bench::StreamMacMode::kBsn;
     } else {
-      std::cerr << "usage: bench_streaming_capacity [--json] [--seconds S] [--seed N] [--compact|--typical|--full-header|--worst-case] [--lower-body] [--admit p50|p90|p99] [--burst-every N] [--mode M --rate HZ --fer P --nodes N [--bo 1|2] [--lifs] [--secured]]\n";
+      std::cerr << "usage: bench_streaming_capacity [--json] [--seconds S] [--seed N] [--compact|--typical|--full-header|--worst-case] [--lower-body] [--admit p50|p90|p99] [--burst-every N] [--mode M --rate HZ --fer P --nodes N [--bo 1|2] [--lifs] [--retx R] [--secured]]\n";
       return 2;
     }
   }
