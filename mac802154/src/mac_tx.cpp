@@ -136,6 +136,18 @@ void Mac::FinishCurrent(Status aStatus, bool aFramePending) {
   UpdateReceiver();
 }
 
+// A device that asked to associate again before it polled for the first
+// answer has two waiting; once one is delivered the other is stale. Left
+// queued it would expire and be reported as never delivered, and the upper
+// layer would free the address of a device that holds it. Dropped without a
+// report (the device's association was reported by the delivered one).
+void Mac::DropStaleAssociationResponses(const MacAddress& aDevice) {
+  for (int index = mIndirect.FindFirst(aDevice); index >= 0; index = mIndirect.FindFirst(aDevice)) {
+    if (mIndirect.At(index).kind != TransactionKind::kAssociationResponse) break;  // data waits on
+    mIndirect.Remove(index);
+  }
+}
+
 void Mac::HandleTxComplete(const TxJob& aJob, Status aStatus, bool aFramePending) {
   switch (aJob.purpose) {
     case TxPurpose::kData: {
@@ -150,6 +162,9 @@ void Mac::HandleTxComplete(const TxJob& aJob, Status aStatus, bool aFramePending
       // failed delivery is reported with its status (NO_ACK, CHANNEL_ACCESS_FAILURE).
       const Transaction copy = transaction;
       mIndirect.Remove(aJob.transaction);
+      if (aStatus == Status::kSuccess && copy.kind == TransactionKind::kAssociationResponse) {
+        DropStaleAssociationResponses(copy.dst);
+      }
       ScheduleIndirectExpiry();
       ReportTransaction(copy, aStatus);
       break;

@@ -21,7 +21,7 @@ target_link_libraries(mac_write_fuzz_corpus PRIVATE bsn_mac bsn_warnings)
 # The nonbeacon MAC: unit tests on a fake radio, scenarios in virtual time
 # over the simulated Medium.
 bsn_add_test(mac_test
-  SOURCES mac_scenario_test.cpp mac_unit_test.cpp mac_rx_prefilter_test.cpp frame_examples.cpp
+  SOURCES mac_scenario_test.cpp mac_unit_test.cpp mac_rx_prefilter_test.cpp mac_association_repeat_test.cpp frame_examples.cpp
   LIBS bsn_mac bsn_stack_sim)
 
 # `bsn frame` end to end: decode | encode round trip, malformed input, wrong arguments.

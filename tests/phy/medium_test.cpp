@@ -445,11 +445,13 @@ void ExpectMeasuredPerMatches(double aSinrDb, size_t aPayload, int aFrames, uint
   EXPECT_GT(sigma, 0.0);
 }
 
-// Dense errors (a strong interferer's SINR): the bits flipped in the
-// delivered PSDUs are the trace's bitErrors, their rate is the Annex E BER
-// within a binomial 4.5 sigma, and the last octet of the PSDU is hit at the
-// same rate as the rest.
-void ExpectBitErrorRateMatches(double aSinrDb, size_t aPayload, int aFrames, uint64_t aSeed) {
+// Dense errors (a strong interferer's SINR): the Medium draws bit errors up
+// to the first one only (the FCS fails on it). The delivered PSDU differs
+// from the sent one in exactly that bit, which is the trace's bitErrors, and
+// its position is geometric with the Annex E BER: the first error is bit 0
+// with probability BER, and, when it is not, bit 1 with probability BER
+// again (each within a binomial 4.5 sigma).
+void ExpectFirstBitErrorMatchesTheBer(double aSinrDb, size_t aPayload, int aFrames, uint64_t aSeed) {
   SimRadioConfig config = FixedSinrLink::Config();
   config.minShrSinrDb = -30.0;  // lock on anyway, to sample the errors
   config.sensitivityDbm = -130.0;
@@ -459,8 +461,9 @@ void ExpectBitErrorRateMatches(double aSinrDb, size_t aPayload, int aFrames, uin
   VirtualScheduler& scheduler = link.scheduler;
   SimRadio& tx = link.tx;
   Recorder& recorder = link.recorder;
-  uint64_t flipped = 0;
-  uint64_t flippedLastOctet = 0;
+  int firstAtBit0 = 0;
+  int firstAfterBit0 = 0;
+  int firstAtBit1 = 0;
   for (int i = 0; i < aFrames; ++i) {
     const std::vector<uint8_t> psdu = MakeFrame(static_cast<uint8_t>(i), aPayload);
     ASSERT_EQ(tx.Transmit(psdu.data(), static_cast<uint8_t>(psdu.size())), Error::kNone);
@@ -468,29 +471,35 @@ void ExpectBitErrorRateMatches(double aSinrDb, size_t aPayload, int aFrames, uin
     ASSERT_EQ(recorder.frames.size(), static_cast<size_t>(i + 1));
     const std::vector<uint8_t>& got = recorder.frames.back().psdu;
     ASSERT_EQ(got.size(), psdu.size());
-    uint64_t frameFlips = 0;
+    int frameFlips = 0;
+    int firstBit = -1;
     for (size_t octet = 0; octet < psdu.size(); ++octet) {
-      frameFlips += static_cast<uint64_t>(__builtin_popcount(got[octet] ^ psdu[octet]));
+      const unsigned diff = got[octet] ^ psdu[octet];
+      frameFlips += __builtin_popcount(diff);
+      if (diff != 0 && firstBit < 0) firstBit = static_cast<int>(octet) * 8 + __builtin_ctz(diff);  // LSB first
     }
-    flippedLastOctet += static_cast<uint64_t>(__builtin_popcount(got.back() ^ psdu.back()));
     ASSERT_FALSE(log.outcomes.empty());
     EXPECT_EQ(log.outcomes.back().bitErrors, frameFlips);
-    flipped += frameFlips;
+    EXPECT_LE(frameFlips, 1);
+    firstAtBit0 += firstBit == 0 ? 1 : 0;
+    if (firstBit != 0) {
+      ++firstAfterBit0;
+      firstAtBit1 += firstBit == 1 ? 1 : 0;
+    }
   }
   const double ber = OqpskBitErrorRateDb(aSinrDb);
   ASSERT_GE(ber, 0.02);
-  const double bits = 8.0 * static_cast<double>(aPayload + 11) * aFrames;
-  const double sigma = std::sqrt(ber * (1.0 - ber) / bits);
-  EXPECT_NEAR(static_cast<double>(flipped) / bits, ber, 4.5 * sigma) << "SINR " << aSinrDb << " dB";
-  const double lastBits = 8.0 * aFrames;
-  const double lastSigma = std::sqrt(ber * (1.0 - ber) / lastBits);
-  EXPECT_NEAR(static_cast<double>(flippedLastOctet) / lastBits, ber, 4.5 * lastSigma);
+  const double sigma0 = std::sqrt(ber * (1.0 - ber) / aFrames);
+  EXPECT_NEAR(static_cast<double>(firstAtBit0) / aFrames, ber, 4.5 * sigma0) << "SINR " << aSinrDb << " dB";
+  ASSERT_GT(firstAfterBit0, 0);
+  const double sigma1 = std::sqrt(ber * (1.0 - ber) / firstAfterBit0);
+  EXPECT_NEAR(static_cast<double>(firstAtBit1) / firstAfterBit0, ber, 4.5 * sigma1) << "SINR " << aSinrDb << " dB";
 }
 
-TEST(MediumPerTest, DenseBitErrorsMatchTheBer) {
-  ExpectBitErrorRateMatches(-5.0, 20, 1500, 21);   // BER ~ 0.05, 31-octet PSDU (not a multiple of 4)
-  ExpectBitErrorRateMatches(-9.0, 57, 600, 22);    // BER ~ 0.2
-  ExpectBitErrorRateMatches(-25.0, 10, 800, 23);   // BER clamped at 0.5
+TEST(MediumPerTest, DenseBitErrorsStopAtTheFirstWhosePlaceFollowsTheBer) {
+  ExpectFirstBitErrorMatchesTheBer(-5.0, 20, 3000, 21);   // BER ~ 0.05
+  ExpectFirstBitErrorMatchesTheBer(-9.0, 57, 1500, 22);   // BER ~ 0.2
+  ExpectFirstBitErrorMatchesTheBer(-25.0, 10, 800, 23);   // BER clamped at 0.5
 }
 
 TEST(MediumPerTest, MeasuredPerMatchesAnalyticalAtMidSinr) {

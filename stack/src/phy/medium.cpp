@@ -379,22 +379,22 @@ void Medium::ApplyBitErrors(Reception& aRx, TimeUs aFrom, TimeUs aTo, double aSi
     aRx.minSinr = aSinr;
     aRx.minSinrDb = std::min(aRx.minSinrDb, mMemo->ratioToDb(aSinr));
   }
+  // One error is enough: CRC-16 detects every single-bit error, so the
+  // frame is lost whatever its later bits; they are not drawn (a receiver
+  // locked under a strong interferer would otherwise draw dozens).
+  if (aRx.bitErrors > 0) return;
   const double ber = mMemo->ber(aSinr);
   if (ber <= 0.0) return;
-  // Independent errors with probability ber: jump from error to error with
-  // geometric gaps (exact, and cheap when ber is small).
+  // Independent errors with probability ber: the gap to the first one is
+  // geometric (exact, one logarithm per chunk).
   const double logKeep = mMemo->logKeep(ber);
-  double position = static_cast<double>(first);
-  for (;;) {
-    const double uniform = 1.0 - mErrorRng.NextDouble();  // (0, 1]
-    position += std::floor(std::log(uniform) / logKeep);
-    if (position >= static_cast<double>(last)) break;
-    const int32_t bit = static_cast<int32_t>(position);
-    // Octets go on air LSB first (802.15.4-2006 6.3).
-    aRx.psdu[bit / 8] ^= static_cast<uint8_t>(1u << (bit % 8));
-    ++aRx.bitErrors;
-    position += 1.0;
-  }
+  const double uniform = 1.0 - mErrorRng.NextDouble();  // (0, 1]
+  const double position = static_cast<double>(first) + std::floor(std::log(uniform) / logKeep);
+  if (position >= static_cast<double>(last)) return;
+  const int32_t bit = static_cast<int32_t>(position);
+  // Octets go on air LSB first (802.15.4-2006 6.3).
+  aRx.psdu[bit / 8] ^= static_cast<uint8_t>(1u << (bit % 8));
+  ++aRx.bitErrors;
 }
 
 void Medium::FillTrace(const Signal& aSignal, TxTrace& aTrace) const {
@@ -634,7 +634,8 @@ void Medium::AbortReception(uint32_t aNode) {
   if (aNode >= mNodes.size()) return;
   Reception& rx = mNodes[aNode].rx;
   if (!rx.active) return;
-  CloseChunks(mScheduler.Now());
+  // Only this receiver's state changes: the others' chunks go on.
+  CloseChunk(mNodes[aNode], mScheduler.Now());
   rx.active = false;
   RxTrace trace{};
   trace.signalId = rx.signalId;
@@ -660,11 +661,8 @@ double Medium::EnergyMw(uint32_t aNode) const { return mNodes[aNode].totalMw; }
 void Medium::BeginEnergyMeasurement(uint32_t aNode) {
   NodeSlot& slot = mNodes[aNode];
   const TimeUs now = mScheduler.Now();
-  // Closing every receiver's chunk here is not needed for the energy, but
-  // where the chunks end decides the bit-error draws: kept so seeded runs
-  // stay as they were (closing only on signal changes saves ~15 % at 24
-  // nodes and 100 Hz; see docs/scenarios.md).
-  CloseChunks(now);
+  // Nothing on the air changes: no receiver's chunk needs closing (a CCA in
+  // every backoff of a busy network would otherwise split them all).
   slot.measuring = true;
   slot.measureStart = now;
   slot.lastChange = now;

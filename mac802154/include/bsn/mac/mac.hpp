@@ -226,6 +226,7 @@ class Mac final : public phy::RadioObserver,
   void FinishCurrent(Status aStatus, bool aFramePending);
   void AfterRadioOp();
   void HandleTxComplete(const TxJob& aJob, Status aStatus, bool aFramePending);
+  void DropStaleAssociationResponses(const MacAddress& aDevice);
   uint8_t NextDsn() { return mPib.dsn++; }
 
   // mac_security_step.cpp

@@ -1,8 +1,9 @@
 // The simulated radio medium (host only): every transmission occupies its
 // channel for its airtime; each receiver tracks the SINR of the frame it is
 // locked on as other signals come and go, and bit errors are sampled per
-// chunk of constant SINR from the Annex E O-QPSK BER, then flipped in the
-// copy of the PSDU it delivers, so the MAC's FCS check fails on any error.
+// chunk of constant SINR from the Annex E O-QPSK BER, up to the first one,
+// which is flipped in the copy of the PSDU it delivers, so the FCS check
+// fails (bits after it are not drawn: the frame is lost either way).
 // Rules (detection, capture, half duplex, adjacent-channel rejection) are
 // listed in docs/channel-model.md.
 //
@@ -80,7 +81,7 @@ struct RxTrace {
   double rxPowerDbm;     // Signal power at the receiver.
   double sinrDb;         // SINR over the SHR (at lock time).
   double minSinrDb;      // Lowest chunk SINR over the PSDU (delivered frames).
-  uint16_t bitErrors;    // Bits flipped in the delivered PSDU.
+  uint16_t bitErrors;    // Bits flipped in the delivered PSDU: 0, or 1 (the first error; + 1 for an injected frame error).
   int8_t rssiDbm;        // As reported to the radio (delivered frames).
   uint8_t lqi;
 };
@@ -100,7 +101,7 @@ struct MediumCounters {
   uint64_t bursts = 0;             // Interference bursts.
   uint64_t delivered = 0;          // Frames handed to a radio.
   uint64_t deliveredCorrupt = 0;   // ...of which had at least one bit error.
-  uint64_t bitErrors = 0;
+  uint64_t bitErrors = 0;          // Sum of RxTrace::bitErrors.
   uint64_t missed[8] = {};         // Indexed by RxOutcome (kDelivered unused).
   uint64_t injectedFrameErrors = 0;  // Frames corrupted by the frame error rate.
 };
