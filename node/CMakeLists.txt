@@ -41,6 +41,7 @@ bsn_core_library(bsn_node_app
   src/app/battery_model.cpp
   src/app/slot_batch_source.cpp
   src/app/slot_stream_link.cpp
+  src/app/slot_stream_client.cpp
 )
 target_compile_definitions(bsn_node_app PRIVATE EIGEN_NO_MALLOC)
 target_link_libraries(bsn_node_app PUBLIC bsn_node bsn_app_profile bsn_nwk bsn_mac bsn_mac_beacon)

@@ -18,6 +18,10 @@ const char* ClusterIdToString(uint16_t aClusterId) {
       return "node_info";
     case ClusterId::kOrientationDeltaBatch:
       return "orientation_delta_batch";
+    case ClusterId::kStreamRequest:
+      return "stream_request";
+    case ClusterId::kStreamResponse:
+      return "stream_response";
     case ClusterId::kCommand:
       return "command";
     case ClusterId::kCommandResponse:

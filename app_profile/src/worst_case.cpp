@@ -96,6 +96,7 @@ bsn_NodeStatus MakeWorstCaseNodeStatus() {
   status.streaming = true;
   status.parent_short_address = 0xFFFF;
   status.parent_lqi = 0xFF;
+  status.slot_stream = _bsn_StreamStatus_MAX;
   return status;
 }
 

@@ -291,7 +291,39 @@ void Coordinator::HandleApsDataIndication(const nwk::ApsDataIndication& aIndicat
     ++mCounters.malformedDropped;
     return;
   }
+  if (aIndication.cluster == static_cast<uint16_t>(app::ClusterId::kStreamRequest)) {
+    AnswerStreamRequest(aIndication);  // Schedule management: not forwarded to the host.
+    return;
+  }
   ForwardNodeFrame(aIndication);
+}
+
+void Coordinator::AnswerStreamRequest(const nwk::ApsDataIndication& aIndication) {
+  bsn_StreamRequest request = bsn_StreamRequest_init_default;
+  if (app::ParseMessage(aIndication.asdu, request) != Error::kNone) {
+    ++mCounters.malformedDropped;
+    return;
+  }
+  bsn_StreamResponse response = bsn_StreamResponse_init_default;
+  if (mBsn == nullptr) {
+    response.status = bsn_StreamStatus_STREAM_STATUS_NO_SCHEDULE;
+  } else {
+    BsnStreamAsk ask;
+    ask.request.rateHz = request.rate_hz;
+    ask.request.headerOctets = request.header_octets;
+    ask.request.firstSampleOctets = request.first_sample_octets;
+    ask.request.sampleOctets = request.sample_octets;
+    ask.sample0TimeUs = request.sample0_time_us;
+    const mac::BsnAdmission admission = mBsn->Admit(aIndication.srcAddress, ask);
+    response.status = ToStreamStatus(admission.status);
+    response.stream = admission.status == mac::BsnAdmissionStatus::kAdmitted ? admission.stream : 0;
+    response.slot_us = static_cast<uint32_t>(admission.slotUs);
+    response.shortfall_us = static_cast<uint32_t>(admission.shortfallUs);
+  }
+  uint8_t payload[bsn_StreamResponse_size] = {};
+  size_t length = 0;
+  if (app::WriteMessage(response, MutableByteView(payload, sizeof(payload)), length) != Error::kNone) return;
+  IgnoreError(SendToNode(aIndication.srcAddress, app::ClusterId::kStreamResponse, ByteView(payload, length)));
 }
 
 void Coordinator::ForwardNodeFrame(const nwk::ApsDataIndication& aIndication) {
@@ -513,12 +545,16 @@ bsn_AckStatus Coordinator::ExecutePermitJoin(const bsn_PermitJoin& aPermit) {
 }
 
 Error Coordinator::SendCommand(uint16_t aShortAddress, ByteView aPayload) {
+  return SendToNode(aShortAddress, app::ClusterId::kCommand, aPayload);
+}
+
+Error Coordinator::SendToNode(uint16_t aShortAddress, app::ClusterId aCluster, ByteView aPayload) {
   nwk::ApsDataRequest request;
   request.deliveryMode = nwk::ApsDeliveryMode::kUnicast;
   request.dstAddress = aShortAddress;
   request.dstEndpoint = app::kNodeEndpoint;
   request.srcEndpoint = app::kCoordinatorEndpoint;
-  request.cluster = static_cast<uint16_t>(app::ClusterId::kCommand);
+  request.cluster = static_cast<uint16_t>(aCluster);
   request.profile = app::kProfileId;
   request.asdu = aPayload;
   request.ackRequest = mConfig.commandAckRequest;

@@ -6,6 +6,20 @@
 
 namespace bsn::coordinator {
 
+bsn_StreamStatus ToStreamStatus(mac::BsnAdmissionStatus aStatus) {
+  switch (aStatus) {
+    case mac::BsnAdmissionStatus::kAdmitted: return bsn_StreamStatus_STREAM_STATUS_ADMITTED;
+    case mac::BsnAdmissionStatus::kFrameTooLong: return bsn_StreamStatus_STREAM_STATUS_FRAME_TOO_LONG;
+    case mac::BsnAdmissionStatus::kSuperframeFull: return bsn_StreamStatus_STREAM_STATUS_SUPERFRAME_FULL;
+    case mac::BsnAdmissionStatus::kBeaconPayloadFull: return bsn_StreamStatus_STREAM_STATUS_BEACON_PAYLOAD_FULL;
+    case mac::BsnAdmissionStatus::kTableFull: return bsn_StreamStatus_STREAM_STATUS_TABLE_FULL;
+    case mac::BsnAdmissionStatus::kInvalidRequest:
+    case mac::BsnAdmissionStatus::kAlreadyAdmitted:  // cannot happen: Admit releases a re-asking node first
+      break;
+  }
+  return bsn_StreamStatus_STREAM_STATUS_INVALID_REQUEST;
+}
+
 CoordinatorBsnStreams::CoordinatorBsnStreams(Scheduler& aScheduler, mac::Mac& aMac, Coordinator& aApp,
                                              const CoordinatorBsnConfig& aConfig)
     : mScheduler(aScheduler), mApp(aApp), mConfig(aConfig) {
@@ -23,7 +37,15 @@ void CoordinatorBsnStreams::Start(mac::PanId aPanId) {
 mac::BsnAdmission CoordinatorBsnStreams::Admit(mac::ShortAddress aAddress, const BsnStreamAsk& aAsk) {
   mac::BsnAdmission result;
   if (!mSchedule) return result;  // kInvalidRequest: no schedule yet
-  if (mSchedule->Plan().StreamOf(aAddress) != mac::kBsnNoOwner) IgnoreError(mSchedule->Release(aAddress));
+  const uint8_t existing = mSchedule->Plan().StreamOf(aAddress);
+  if (existing != mac::kBsnNoOwner) {
+    // Asked again (the answer was lost): the same stream. A node that left
+    // or rejoined was released before (Coordinator), so it starts anew.
+    result.status = mac::BsnAdmissionStatus::kAdmitted;
+    result.stream = existing;
+    result.slotUs = mSchedule->Plan().SlotUs();
+    return result;
+  }
   result = mSchedule->Admit(aAddress, aAsk.request);
   if (result.status != mac::BsnAdmissionStatus::kAdmitted) {
     ++mCounters.refused;

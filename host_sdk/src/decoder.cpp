@@ -241,6 +241,7 @@ class HostLinkDecoder::Impl {
           update.streaming = status.streaming;
           update.parentShortAddress = status.parent_short_address;
           update.parentLqi = status.parent_lqi;
+          update.slotStream = status.slot_stream;
           node.OnStatus(update);
           mSink(Event(update));
         }

@@ -377,23 +377,12 @@ struct BodyNetwork::Impl {
       airtime.SetChannel(coordinator->App().Channel());
       networkEpoch = scheduler.Now() - coordinator->App().NetworkTime();
     }
-    AdmitStreams();
     coordinatorRadio->SetPosition(ToPhy(coordinatorTruth.Position(t)));
     for (size_t i = 0; i < nodes.size(); ++i) {
       if (nodes[i]) nodes[i]->Radio().SetPosition(ToPhy(truths[i]->Position(t)));
     }
     Deliver();
     tick.StartIn(kPositionUpdateUs);
-  }
-
-  // mac_mode bsn: a node that is ready asks for its stream and the
-  // coordinator's schedule answers (admission as a call across the sim).
-  void AdmitStreams() {
-    if (!coordinator || coordinator->BsnStreams() == nullptr) return;
-    for (const std::unique_ptr<NodeDevice>& node : nodes) {
-      if (!node || !node->WantsStream()) continue;
-      node->HandleStreamAnswer(coordinator->BsnStreams()->Admit(node->ShortAddress(), node->StreamAsk()));
-    }
   }
 
   // A sample's stamp in virtual time: nonbeacon nodes stamp their own
@@ -502,14 +491,9 @@ BodyNetworkResult BodyNetwork::Impl::Summarise() {
         r.slotFrames = slots.sent;
         r.slotRetransmissions = slots.retransmitted;
         r.framesSent += slots.sent + slots.spareBatches;  // retransmissions are copies, spare batches new
-        switch (nodes[i]->StreamState()) {
-          case NodeStreamState::kNotAsked: r.stream = "not_asked"; break;
-          case NodeStreamState::kAdmitted:
-            r.stream = "admitted";
-            r.bsnStream = nodes[i]->Admission().stream;
-            break;
-          case NodeStreamState::kRefused: r.stream = mac::BsnAdmissionStatusToString(nodes[i]->Admission().status); break;
-        }
+        const node::SlotStreamClient& stream = nodes[i]->StreamClient();
+        r.stream = node::StreamStatusToString(stream.Status());
+        if (stream.Status() == bsn_StreamStatus_STREAM_STATUS_ADMITTED) r.bsnStream = stream.LastResponse().stream;
       }
     }
     const Decoded& d = decoded[r.shortAddress];

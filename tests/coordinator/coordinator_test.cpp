@@ -701,6 +701,34 @@ TEST_F(CoordinatorTest, OtherProfilesAreNotForwarded) {
   EXPECT_TRUE(DecodeHostStream(sink.bytes).nodeFrames.empty());
 }
 
+// A StreamRequest to a coordinator without a BSN schedule (nonbeacon):
+// answered NO_SCHEDULE, and not forwarded to the host (schedule
+// management, docs/app-profile.md "Stream admission").
+TEST_F(CoordinatorTest, StreamRequestWithoutScheduleIsAnsweredNoSchedule) {
+  TestNode& node = AddNode(true);
+  Form();
+  JoinAll();
+  bsn_StreamRequest request = bsn_StreamRequest_init_default;
+  request.rate_hz = 100;
+  request.header_octets = 6;
+  request.first_sample_octets = 6;
+  request.sample_octets = 4;
+  request.sample0_time_us = 123456;
+  uint8_t payload[bsn_StreamRequest_size] = {};
+  size_t length = 0;
+  ASSERT_EQ(app::WriteMessage(request, MutableByteView(payload, sizeof(payload)), length), Error::kNone);
+  ASSERT_EQ(node.SendRaw(static_cast<uint16_t>(app::ClusterId::kStreamRequest), ByteView(payload, length)),
+            Error::kNone);
+  scheduler.RunFor(Milliseconds(200));
+  ASSERT_EQ(node.otherFrames.size(), 1u);
+  EXPECT_EQ(node.otherFrames[0].first, static_cast<uint16_t>(app::ClusterId::kStreamResponse));
+  bsn_StreamResponse response = bsn_StreamResponse_init_default;
+  const std::vector<uint8_t>& bytes = node.otherFrames[0].second;
+  ASSERT_EQ(app::ParseMessage(ByteView(bytes.data(), bytes.size()), response), Error::kNone);
+  EXPECT_EQ(response.status, bsn_StreamStatus_STREAM_STATUS_NO_SCHEDULE);
+  EXPECT_TRUE(DecodeHostStream(sink.bytes).nodeFrames.empty());
+}
+
 // Same seed, same run: the whole host byte stream repeats exactly.
 struct ScenarioRun : CoordinatorTest {
   void TestBody() override {}

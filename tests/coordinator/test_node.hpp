@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "bsn/app/messages.hpp"
@@ -85,8 +86,10 @@ class TestNode final : public nwk::NlmeObserver, public nwk::ApsObserver {
   // nwk::ApsObserver.
   void HandleApsDataConfirm(uint8_t, Error) override {}
   void HandleApsDataIndication(const nwk::ApsDataIndication& aIndication) override {
-    if (aIndication.profile != app::kProfileId ||
-        aIndication.cluster != static_cast<uint16_t>(app::ClusterId::kCommand)) {
+    if (aIndication.profile != app::kProfileId) return;
+    if (aIndication.cluster != static_cast<uint16_t>(app::ClusterId::kCommand)) {
+      otherFrames.push_back({aIndication.cluster, std::vector<uint8_t>(aIndication.asdu.data,
+                                                                       aIndication.asdu.data + aIndication.asdu.size)});
       return;
     }
     bsn_Command command = bsn_Command_init_default;
@@ -116,6 +119,7 @@ class TestNode final : public nwk::NlmeObserver, public nwk::ApsObserver {
   std::vector<bsn_Command> commands;
   std::vector<TimeUs> commandTimes;
   std::vector<std::vector<uint8_t>> sentPayloads;
+  std::vector<std::pair<uint16_t, std::vector<uint8_t>>> otherFrames;  // BSN clusters other than Command
 
  private:
   static void IgnoreStatus(mac::Status) {}

@@ -37,7 +37,7 @@ BodyNetworkConfig BsnWalk(uint64_t aSeed, double aSeconds) {
 struct HostView {
   std::map<uint16_t, std::vector<uint64_t>> indices;
   std::map<uint16_t, uint64_t> lost;
-  std::map<uint16_t, std::set<uint16_t>> clusters;
+  std::map<uint16_t, int> slotStream;  // the last NodeStatus's bsn.StreamStatus
 };
 
 HostView Decode(const std::vector<uint8_t>& aBytes) {
@@ -49,6 +49,9 @@ HostView Decode(const std::vector<uint8_t>& aBytes) {
       } else {
         view.indices[sample->header.shortAddress].push_back(sample->header.sampleIndex);
       }
+    }
+    if (const auto* status = std::get_if<host::NodeStatusUpdate>(&aEvent)) {
+      view.slotStream[status->header.shortAddress] = status->slotStream;
     }
   });
   decoder.Feed(0, ByteView(aBytes.data(), aBytes.size()));
@@ -81,8 +84,13 @@ TEST(BodyBsnTest, LowerBody7WalkingStreamsEverySampleInSlots) {
     EXPECT_GT(node.samplesExpected, 10u * config.rateHz) << node.label;  // streaming since before 6 s
     taken += node.samplesExpected - std::min<uint64_t>(inFlight, node.samplesExpected);
     delivered += std::min<uint64_t>(node.samplesReceived, node.samplesExpected - inFlight);
-    // The schedule's latency: a batch waits at most one beacon interval for its slot.
-    EXPECT_LT(node.latencyP99Ms, 100.0) << node.label;
+    // The schedule's latency: a batch waits at most one beacon interval
+    // for its slot. The samples taken while the node asked for its stream
+    // (request and answer in the CAP: 110-430 ms here, a second request
+    // after 250 ms when the first went unanswered) wait for the first slot
+    // and drain through spare slots: they make the p99.
+    EXPECT_LT(node.latencyP50Ms, 61.44) << node.label;
+    EXPECT_LT(node.latencyP99Ms, 500.0) << node.label;
     EXPECT_TRUE(node.hasLink) << node.label;
   }
   EXPECT_EQ(streams.size(), 7u);  // seven different slots
@@ -102,6 +110,7 @@ TEST(BodyBsnTest, SameSeedSameBytesOtherSeedOtherBytes) {
   EXPECT_NE(a.hostLinkBytes, c.hostLinkBytes);
 }
 
+// Admission over the air (StreamRequest / StreamResponse in the CAP).
 // 200 Hz: the stated model's 13-sample batch (6 + 6 + 4 * 12 = 60 octets)
 // needs a 2 624 us slot; after the 15.36 ms CAP the slot area holds 17 of
 // them, 12 reserved for retransmissions, so 5 data slots: the 6th and 7th
@@ -112,6 +121,7 @@ TEST(BodyBsnTest, StreamTheSuperframeCannotCarryIsRefused) {
   config.bsnSchedule.retxSlots = 12;
   const BodyNetworkResult result = RunBodyNetwork(config);
   std::printf("%s", FormatBodyNetworkText(result).c_str());
+  const HostView host = Decode(result.hostLinkBytes);
   size_t admitted = 0, refused = 0;
   for (const BodyNodeResult& node : result.nodes) {
     ASSERT_TRUE(node.joined) << node.label;
@@ -123,6 +133,9 @@ TEST(BodyBsnTest, StreamTheSuperframeCannotCarryIsRefused) {
       EXPECT_EQ(node.stream, "superframe_full") << node.label;
       EXPECT_EQ(node.slotFrames, 0u) << node.label;
       EXPECT_EQ(node.samplesReceived, 0u) << node.label;
+      // The host sees why: the node's NodeStatus, sent when the refusal came.
+      ASSERT_TRUE(host.slotStream.count(node.shortAddress)) << node.label;
+      EXPECT_EQ(host.slotStream.at(node.shortAddress), bsn_StreamStatus_STREAM_STATUS_SUPERFRAME_FULL) << node.label;
     }
   }
   EXPECT_EQ(admitted, 5u);

@@ -39,8 +39,13 @@ void ApsUplink::HandleApsDataIndication(const nwk::ApsDataIndication& aIndicatio
   if (aIndication.srcAddress == kCoordinatorAddress) {
     mLastLqi = aIndication.lqi;
   }
-  const bool forUs = aIndication.profile == app::kProfileId && aIndication.dstEndpoint == app::kNodeEndpoint &&
-                     aIndication.cluster == static_cast<uint16_t>(app::ClusterId::kCommand);
+  const bool ours = aIndication.profile == app::kProfileId && aIndication.dstEndpoint == app::kNodeEndpoint;
+  if (ours && aIndication.cluster == static_cast<uint16_t>(app::ClusterId::kStreamResponse) &&
+      mStreamObserver != nullptr) {
+    mStreamObserver->HandleStreamResponse(aIndication.asdu);
+    return;
+  }
+  const bool forUs = ours && aIndication.cluster == static_cast<uint16_t>(app::ClusterId::kCommand);
   if (!forUs || mApp == nullptr) {
     ++mCounters.ignored;
     return;

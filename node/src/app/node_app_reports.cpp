@@ -89,6 +89,7 @@ Error NodeApp::SendNodeStatus() {
   status.stream_mode = mSettings.streamMode;
   status.streaming = mStreaming;
   status.stream_rate_hz = mStreaming ? mSettings.rateHz : 0;
+  status.slot_stream = mSlotStream;
   const Error error = SendMessage(status);
   if (error == Error::kNone) {
     ++mCounters.statusesSent;

@@ -91,6 +91,8 @@ BSN_APP_CLUSTER_MESSAGE(bsn_NodeInfo, kNodeInfo);
 BSN_APP_CLUSTER_MESSAGE(bsn_Command, kCommand);
 BSN_APP_CLUSTER_MESSAGE(bsn_CommandResponse, kCommandResponse);
 BSN_APP_CLUSTER_MESSAGE(bsn_TimeSync, kTimeSync);
+BSN_APP_CLUSTER_MESSAGE(bsn_StreamRequest, kStreamRequest);
+BSN_APP_CLUSTER_MESSAGE(bsn_StreamResponse, kStreamResponse);
 BSN_APP_RECORD_MESSAGE(bsn_NodeFrame, kNodeFrame);
 BSN_APP_RECORD_MESSAGE(bsn_CoordinatorEvent, kCoordinatorEvent);
 BSN_APP_RECORD_MESSAGE(bsn_CoordinatorStatus, kCoordinatorStatus);

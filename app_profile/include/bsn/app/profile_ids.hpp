@@ -37,8 +37,10 @@ enum class ClusterId : uint16_t {
   kNodeStatus = 0x0004,        // N
   kNodeInfo = 0x0005,          // N
   kOrientationDeltaBatch = 0x0006,  // N
+  kStreamRequest = 0x0007,     // N (beacon-enabled network: a stream in the BSN schedule)
   kCommand = 0x0010,           // C
   kCommandResponse = 0x0011,   // N
+  kStreamResponse = 0x0012,    // C
   kTimeSync = 0x0020,          // C (broadcast or unicast)
 };
 
@@ -51,6 +53,8 @@ constexpr bool IsKnownCluster(uint16_t aClusterId) {
     case ClusterId::kNodeStatus:
     case ClusterId::kNodeInfo:
     case ClusterId::kOrientationDeltaBatch:
+    case ClusterId::kStreamRequest:
+    case ClusterId::kStreamResponse:
     case ClusterId::kCommand:
     case ClusterId::kCommandResponse:
     case ClusterId::kTimeSync:

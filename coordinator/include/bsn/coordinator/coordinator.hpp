@@ -165,6 +165,10 @@ class Coordinator final : public nwk::NlmeObserver,
   bsn_AckStatus ExecuteCommission(const bsn_CommissionNode& aCommission);
   bsn_AckStatus ExecuteRemove(const bsn_RemoveNode& aRemove);
   Error SendCommand(uint16_t aShortAddress, ByteView aPayload);
+  Error SendToNode(uint16_t aShortAddress, app::ClusterId aCluster, ByteView aPayload);
+  // A node's StreamRequest: admitted or refused by the BSN schedule, the
+  // answer sent back as a StreamResponse (docs/app-profile.md).
+  void AnswerStreamRequest(const nwk::ApsDataIndication& aIndication);
   void HandleHostRecord(const app::HostLinkRecord& aRecord);
   void ForwardNodeFrame(const nwk::ApsDataIndication& aIndication);
   void SendNodeFrame(bsn_NodeFrame& aFrame, ByteView aPayload);

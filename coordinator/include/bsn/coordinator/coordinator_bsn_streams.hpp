@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "bsn/app/messages.hpp"
 #include "bsn/mac/beacon/beacon_transmitter.hpp"
 #include "bsn/mac/beacon/bsn_slot_batch.hpp"
 #include "bsn/mac/beacon/bsn_stream_coordinator.hpp"
@@ -34,6 +35,9 @@ struct BsnStreamAsk {
   mac::BsnStreamRequest request;
   uint32_t sample0TimeUs = 0;  // network time mod 2^32
 };
+
+// The app profile's StreamStatus for an admission result.
+bsn_StreamStatus ToStreamStatus(mac::BsnAdmissionStatus aStatus);
 
 struct CoordinatorBsnCounters {
   uint32_t batchesForwarded = 0;  // restored and handed to the Coordinator
@@ -61,7 +65,8 @@ class CoordinatorBsnStreams final : public mac::MacScheduleClient,
   const CoordinatorBsnConfig& Config() const { return mConfig; }
 
   // Admission (the node's request; refusal statuses in BsnAdmission). A
-  // node admitted again (it rejoined) gets its old stream released first.
+  // node that asks again while admitted (its answer was lost) gets the
+  // same stream.
   mac::BsnAdmission Admit(mac::ShortAddress aAddress, const BsnStreamAsk& aAsk);
   void Release(mac::ShortAddress aAddress);
 

@@ -91,6 +91,9 @@ struct NodeStatusUpdate {
   bool streaming = false;
   uint16_t parentShortAddress = 0;
   uint32_t parentLqi = 0;
+  // bsn.StreamStatus of its stream in a BSN schedule: 0 none (nonbeacon),
+  // 1 admitted, 2.. the coordinator's refusal (4 superframe_full, ...).
+  int slotStream = 0;
 };
 
 struct NodeInfoUpdate {

@@ -46,9 +46,9 @@ struct BodyNodeResult {
   uint64_t framesSent = 0;       // MAC data frames the node sent (retries not counted)
   uint64_t macRetries = 0;
   uint32_t reboots = 0;          // node_reboot faults applied
-  // mac_mode bsn: "admitted", the refusal (BsnAdmissionStatusToString:
-  // "superframe_full", "frame_too_long", ...) or "not_asked"; empty in a
-  // nonbeacon network. bsnStream: the admitted stream index (its data slot).
+  // mac_mode bsn: the coordinator's answer to the node's StreamRequest
+  // (node::StreamStatusToString: "admitted", "superframe_full",
+  // "frame_too_long", ...; "none" before one came); empty in a nonbeacon network. bsnStream: the admitted stream index (its data slot).
   std::string stream;
   int bsnStream = -1;
   uint64_t slotFrames = 0;       // frames sent in its data slots

@@ -16,7 +16,6 @@
 #include <map>
 #include <vector>
 
-#include "bsn/coordinator/coordinator_bsn_streams.hpp"
 #include "bsn/coordinator/joiner_security.hpp"
 #include "bsn/coordinator/mac_nwk_adapter.hpp"
 #include "bsn/crypto/software_aes_engine.hpp"
@@ -27,6 +26,7 @@
 #include "bsn/node/app/mac_poll_hook.hpp"
 #include "bsn/node/app/node_app.hpp"
 #include "bsn/node/app/simulated_sensor_source.hpp"
+#include "bsn/node/app/slot_stream_client.hpp"
 #include "bsn/node/app/slot_stream_link.hpp"
 #include "bsn/nwk/aps_data_service.hpp"
 #include "bsn/nwk/nlme.hpp"
@@ -113,13 +113,6 @@ struct NodeDeviceConfig {
   uint8_t bsnSampleOctets = 4;
 };
 
-// Where a node's BSN stream stands.
-enum class NodeStreamState : uint8_t {
-  kNotAsked,  // nonbeacon, or not joined / no sample yet
-  kAdmitted,  // streaming in its slots
-  kRefused,   // the coordinator refused the stream (NodeDevice::Admission() says why)
-};
-
 // The node's local clock as the MAC-side schedule link reads it: the
 // application's crystal time at a scheduler time.
 class CrystalTimeSource final : public mac::NetworkTimeSource {
@@ -137,7 +130,7 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
              const node::TruthProvider& aTruth, const NodeDeviceConfig& aConfig)
       : mConfig(aConfig),
         mRadio(aMedium, aPosition, aConfig.radio),
-        mJoiner(mAes, aConfig.frameCounterStore),
+        mJoiner(aScheduler, mAes, aConfig.frameCounterStore),
         mMac(aScheduler, mRadio, aScheduler.CreateRng(aConfig.streamId), aConfig.ieeeAddress, mAdapter),
         mNwkRng(aScheduler.CreateRng(aConfig.streamId + 1)),
         mNwk(aScheduler, mAdapter, mNwkRng),
@@ -152,6 +145,7 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
         mLink(mMac.Counters()),
         mApp(aConfig.crystalPpm != 0.0 ? static_cast<Scheduler&>(mLocalClock) : aScheduler, mSensors, mUplink,
              aConfig.bsnSlots ? static_cast<const node::NetworkClock&>(mSlotLink) : mClock, mBoard, &mLink, &mPoll),
+        mStreamClient(aScheduler, mUplink, mSlotLink, mApp),
         mRetryRng(aScheduler.CreateRng(aConfig.streamId + 3)),
         mRetryTimer(aScheduler, &Timer::Member<NodeDevice, &NodeDevice::HandleRetryTimer>, this),
         mKeySwitchTimer(aScheduler, &Timer::Member<NodeDevice, &NodeDevice::HandleKeySwitchTimer>, this) {
@@ -181,6 +175,9 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
       mAdapter.SetTrackBeacons(true);
       mMac.SetScheduleClient(&mSlotLink);
       mApp.SetOrientationSink(&mSlotLink.Source());
+      mUplink.SetStreamResponseObserver(&mStreamClient);
+      mStreamClient.SetModel(node::SlotStreamModel{aConfig.bsnHeaderOctets, aConfig.bsnFirstSampleOctets,
+                                                   aConfig.bsnSampleOctets});
     }
     if (!aConfig.hasInstallCode) MakeSimulatedInstallCode(aConfig.ieeeAddress, mConfig.installCode);
     if (aConfig.security != NodeSecurityMode::kNone) {
@@ -226,41 +223,9 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
 
   // --- BSN schedule ---
   const node::SlotStreamLink& SlotLink() const { return mSlotLink; }
-  NodeStreamState StreamState() const { return mStreamState; }
-  // The coordinator's answer to the last stream request.
-  const mac::BsnAdmission& Admission() const { return mAdmission; }
-  // Joined, running, its clock on the beacons and a sample to state the
-  // sampling phase from, but no stream yet.
-  bool WantsStream() const {
-    return mConfig.bsnSlots && mJoined && mApp.IsStarted() && mStreamState == NodeStreamState::kNotAsked &&
-           mSlotLink.IsClockSynchronised() && mSlotLink.Source().Buffered() > 0;
-  }
-  // What the node asks for: its rate, its batch size model, the network
-  // time of its sample index 0.
-  coordinator::BsnStreamAsk StreamAsk() const {
-    coordinator::BsnStreamAsk ask;
-    ask.request.rateHz = mApp.GetRateHz();
-    ask.request.headerOctets = mConfig.bsnHeaderOctets;
-    ask.request.firstSampleOctets = mConfig.bsnFirstSampleOctets;
-    ask.request.sampleOctets = mConfig.bsnSampleOctets;
-    (void)mSlotLink.Source().Sample0TimeUs(ask.sample0TimeUs);  // WantsStream: a sample is buffered
-    return ask;
-  }
-  // The coordinator's answer: stream in the slots of the admitted stream,
-  // or stay silent in the slot area (the samples are not sent).
-  void HandleStreamAnswer(const mac::BsnAdmission& aAdmission) {
-    mAdmission = aAdmission;
-    if (aAdmission.status != mac::BsnAdmissionStatus::kAdmitted) {
-      mStreamState = NodeStreamState::kRefused;
-      return;
-    }
-    mStreamState = NodeStreamState::kAdmitted;
-    mac::BsnDeviceConfig device;
-    device.panId = mMac.Pib().panId;
-    device.shortAddress = mShortAddress;
-    device.stream = aAdmission.stream;
-    mSlotLink.StartStream(device, mApp.GetSamplePeriodUs());
-  }
+  // The stream request and the coordinator's answer (Status(): admitted,
+  // a refusal, or none yet).
+  const node::SlotStreamClient& StreamClient() const { return mStreamClient; }
 
   // nwk::NlmeObserver: the application runs while joined.
   void HandleNetworkFormed(Error) override {}
@@ -272,34 +237,32 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
     }
     mJoined = true;
     mShortAddress = aShortAddress;
-    // The coordinator released the stream when the node left or rejoined
-    // (it may have rejoined elsewhere): ask again.
-    mSlotLink.StopStream();
-    mStreamState = NodeStreamState::kNotAsked;
     mPoll.SetParent(mNlme.ParentAddress());
     mLink.SetParent(mNlme.ParentAddress());
     if (mConfig.security == NodeSecurityMode::kNone) {
-      mApp.Start();
+      StartApp();
       return;
     }
     mJoiner.HandleJoined(mMac, mNlme.ParentAddress());
-    if (mJoiner.HasNetworkKey()) mApp.Start();  // Otherwise when the key arrives.
+    if (mJoiner.HasNetworkKey()) StartApp();  // Otherwise when the key arrives.
   }
   // coordinator::JoinerObserver.
   void HandleNetworkKeyInstalled() override {
-    if (mJoined) mApp.Start();
+    if (mJoined) StartApp();
   }
   // A sleepy node may miss the Switch-Key broadcast: it switches by itself.
   void HandleNextKeyHeld() override {
     if (!mConfig.rxOnWhenIdle) mKeySwitchTimer.StartIn(coordinator::kNextKeySelfSwitchDelayUs);
   }
+  // Joined without the network key for the key wait (its Update-Device or key lost): leave, join again.
+  void HandleKeyWaitExpired() override { mJoinAgain = mJoined && mNlme.Leave(false) == Error::kNone; }
   void HandleLeft(bool aRejoin) override {
     mJoined = false;
     mApp.Stop();
-    mSlotLink.StopStream();
-    mStreamState = NodeStreamState::kNotAsked;
+    mStreamClient.Stop();
     // Told to leave and rejoin (e.g. by a coordinator that restarted): join again.
-    if (aRejoin && mWantJoined) mRetryTimer.StartIn(kRetryMinUs + static_cast<TimeUs>(mRetryRng.Uniform(kRetrySpreadUs)));
+    if ((aRejoin || mJoinAgain) && mWantJoined) mRetryTimer.StartIn(kRetryMinUs + static_cast<TimeUs>(mRetryRng.Uniform(kRetrySpreadUs)));
+    mJoinAgain = false;
   }
   void HandleChildJoined(uint16_t, uint64_t) override {}
   void HandleChildLeft(uint16_t) override {}
@@ -314,6 +277,12 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
     if (!mJoined && mWantJoined && Join() != Error::kNone) mRetryTimer.StartIn(kRetryMinUs);
   }
   void HandleKeySwitchTimer() { (void)mJoiner.SwitchToNextKey(); }
+  // The application runs; in a BSN network the node asks for its stream
+  // (again after a rejoin: the coordinator released the old one).
+  void StartApp() {
+    mApp.Start();
+    if (mConfig.bsnSlots) mStreamClient.Start(mMac.Pib().panId, mShortAddress);
+  }
 
   // Declaration order is construction order (each layer after what it calls).
   NodeDeviceConfig mConfig;
@@ -337,16 +306,16 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
   node::MacPollHook mPoll;
   node::MacLinkStatus mLink;
   node::NodeApp mApp;
+  node::SlotStreamClient mStreamClient;
   Rng mRetryRng;
   Timer mRetryTimer;
   Timer mKeySwitchTimer;  // Sleepy node: the held next key becomes current (HandleNextKeyHeld).
   Error mSettingsStatus = Error::kNone;
   Error mSecurityStatus = Error::kNone;
-  NodeStreamState mStreamState = NodeStreamState::kNotAsked;
-  mac::BsnAdmission mAdmission;
   bool mWantJoined = false;
   uint32_t mJoinFailures = 0;
   bool mJoined = false;
+  bool mJoinAgain = false;  // Leaving after a key wait expired.
   uint16_t mShortAddress = 0xffff;
 };
 

@@ -3,7 +3,8 @@
 // the coordinator (NWK address 0x0000) on the BSN profile, from the node's
 // endpoint to the coordinator's, with the message's cluster
 // (bsn/app/profile_ids.hpp). In the other direction it is the APS
-// observer: Command frames for the node's endpoint go to the NodeApp;
+// observer: Command frames for the node's endpoint go to the NodeApp,
+// StreamResponse frames to the stream client (beacon-enabled network);
 // everything else is counted and ignored.
 #pragma once
 
@@ -31,6 +32,7 @@ class ApsUplink final : public Uplink, public nwk::ApsObserver {
   // tied after both exist: Attach before the first Send.
   void Attach(nwk::ApsDataService& aAps) { mAps = &aAps; }
   void SetApplication(NodeApp& aApp) { mApp = &aApp; }
+  void SetStreamResponseObserver(StreamResponseObserver* aObserver) { mStreamObserver = aObserver; }
   // APS acknowledgement for every message (off by default: the MAC
   // acknowledges each hop and a late batch is not worth a retry; a lost
   // batch shows as a gap in the sample indices).
@@ -48,6 +50,7 @@ class ApsUplink final : public Uplink, public nwk::ApsObserver {
  private:
   nwk::ApsDataService* mAps = nullptr;
   NodeApp* mApp = nullptr;
+  StreamResponseObserver* mStreamObserver = nullptr;
   bool mAckRequest = false;
   uint8_t mLastLqi = 0;
   ApsUplinkCounters mCounters;

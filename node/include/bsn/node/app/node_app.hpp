@@ -83,6 +83,14 @@ class NodeApp {
   // application's batches (a node streaming in BSN slots); nullptr: back
   // to the batches. Raw batches are not affected.
   void SetOrientationSink(OrientationSampleSink* aSink) { mOrientationSink = aSink; }
+  // The node's stream in the BSN schedule as NodeStatus reports it
+  // (slot_stream); aReportNow sends a NodeStatus at once (a refusal the
+  // host should see without waiting for the next periodic report).
+  void SetSlotStreamStatus(bsn_StreamStatus aStatus, bool aReportNow) {
+    mSlotStream = aStatus;
+    if (aReportNow && mStarted) IgnoreError(SendNodeStatus());
+  }
+  bsn_StreamStatus GetSlotStreamStatus() const { return mSlotStream; }
 
   // The ASDU of a Command cluster frame from the coordinator.
   void HandleCommand(ByteView aPayload);
@@ -157,6 +165,7 @@ class NodeApp {
   const LinkStatus* mLinkStatus;
   PollHook* mPollHook;
   OrientationSampleSink* mOrientationSink = nullptr;
+  bsn_StreamStatus mSlotStream = bsn_StreamStatus_STREAM_STATUS_NONE;
 
   NodeAppSettings mSettings;
   char mLabel[16] = {};

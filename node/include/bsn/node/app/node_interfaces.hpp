@@ -51,6 +51,15 @@ class OrientationSampleSink {
                                        float aZ, uint32_t aFlags) = 0;
 };
 
+// The coordinator's StreamResponse (the ASDU of a stream_response frame).
+class StreamResponseObserver {
+ protected:
+  ~StreamResponseObserver() = default;
+
+ public:
+  virtual void HandleStreamResponse(ByteView aPayload) = 0;
+};
+
 // The radio side of an rx-off-when-idle end device: the wiring forwards
 // RequestPoll to MLME-POLL.request towards the parent (802.15.4-2006
 // 7.1.16.1), whose answer brings any pending command frame.
