@@ -28,6 +28,9 @@ bsn_core_library(bsn_mac
   src/beacon/slotted_csma_ca.cpp
   src/beacon/beacon_transmitter.cpp
   src/beacon/beacon_tracker.cpp
+  src/beacon/gts_manager.cpp
+  src/beacon/gts_device.cpp
+  src/mac_gts.cpp
 )
 target_link_libraries(bsn_mac PUBLIC bsn_stack)
 

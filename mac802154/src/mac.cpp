@@ -32,8 +32,11 @@ Mac::Mac(Scheduler& aScheduler, phy::Radio& aRadio, Rng aRng, ExtendedAddress aE
       mBeaconTx(aScheduler, aRadio, 0),
       mTracker(aScheduler, *this),
       mSlotted(aScheduler, aRadio, ForkRng(aRng), *this),
-      mBeaconWindowTimer(aScheduler, &Timer::Member<Mac, &Mac::HandleBeaconWindowTimer>, this) {
+      mBeaconWindowTimer(aScheduler, &Timer::Member<Mac, &Mac::HandleBeaconWindowTimer>, this),
+      mGtsManager(SuperframeTiming()),
+      mGts(aScheduler, aRadio, *this) {
   mRadio.SetObserver(this);
+  mGtsManager.SetExpiryObserver(this);
   MlmeResetRequest(true);
 }
 
@@ -78,6 +81,9 @@ void Mac::ResetState() {
   mWaitingForBeacon = false;
   mSlottedFailure = Status::kSuccess;
   mInBeaconWindow = false;
+  mGts.Reset();
+  mGtsCoordinator = false;
+  mGtsRequestInFlight = false;
 }
 
 Status Mac::MlmeSet(PibAttribute aAttribute, uint32_t aValue) {
@@ -122,7 +128,7 @@ bool Mac::WantsReceiver() const {
   return mPib.rxOnWhenIdle || mPib.promiscuousMode || mTxState != TxState::kIdle || mQueueCount > 0 || mScanning ||
          mPollState != PollState::kIdle || mAssocState == AssocState::kWaitFrame ||
          mAssocState == AssocState::kPoll || mAssocState == AssocState::kRequest ||
-         (mTracker.IsTracking() && (!mTracker.IsSynchronised() || mInBeaconWindow));
+         (mTracker.IsTracking() && (!mTracker.IsSynchronised() || mInBeaconWindow)) || mGts.WantsReceiver();
 }
 
 // A device with macRxOnWhenIdle false keeps its receiver off except while it
@@ -175,6 +181,12 @@ void Mac::HandleTxDone(Error aStatus, TimeUs aSfdTime) {
   }
   if (mRadioOp == RadioOp::kNone && mScheduleClient != nullptr &&
       mScheduleClient->HandleScheduleTxDone(aStatus, aSfdTime)) {
+    AfterRadioOp();
+    return;
+  }
+  if (mRadioOp == RadioOp::kNone && mGts.OwnsRadio()) {
+    ++mCounters.txFrames;  // a frame in a GTS (mac_gts.cpp)
+    mGts.HandleTxDone(aStatus, aSfdTime);
     AfterRadioOp();
     return;
   }

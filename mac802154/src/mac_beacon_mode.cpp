@@ -24,6 +24,8 @@ Status Mac::MlmeStartRequest(const MlmeStartParams& aParams) {
     if (SuperframeTiming(aParams.beaconOrder, aParams.superframeOrder).CapEndUs(15) < kMinCapUs) {
       return Status::kInvalidParameter;
     }
+    // The GTS manager and a content hook both lay out the CFP (mac.hpp).
+    if (aParams.gtsPermit && mBeaconContent != nullptr) return Status::kInvalidParameter;
   } else if (aParams.superframeOrder != kNonBeaconOrder) {
     return Status::kInvalidParameter;  // BO = 15 means SO = 15 (7.5.1.1)
   }
@@ -31,6 +33,7 @@ Status Mac::MlmeStartRequest(const MlmeStartParams& aParams) {
   const Status status = MlmeStartRequest(aParams.panId, aParams.channel, aParams.panCoordinator);
   if (status != Status::kSuccess) return status;
   mBeaconTx.Stop();
+  mGtsCoordinator = false;
   mPib.beaconOrder = aParams.beaconOrder;
   mPib.superframeOrder = aParams.superframeOrder;
   mPib.battLifeExt = aParams.battLifeExt;
@@ -52,6 +55,7 @@ Status Mac::MlmeStartRequest(const MlmeStartParams& aParams) {
     mPib.superframeOrder = kNonBeaconOrder;
     return Status::kInvalidParameter;
   }
+  StartGts(aParams);
   return Status::kSuccess;
 }
 
@@ -153,6 +157,7 @@ void Mac::HandleBeaconTxDone() {
   mPib.bsn = static_cast<uint8_t>(mBeaconTx.LastBsn() + 1);
   const SuperframeSync sync = mBeaconTx.CurrentSync();
   mSlotted.UpdateSync(sync);
+  ServeReceiveGts();
   if (mWaitingForBeacon && mTxState == TxState::kBackoff) StartSlotted();
 }
 
@@ -160,6 +165,8 @@ void Mac::UpdateBeacon(BeaconFields& aFields) {
   // PIB values as they are now, not as they were at MLME-START.
   aFields.superframe.associationPermit = mPib.associationPermit;
   aFields.superframe.batteryLifeExtension = mPib.battLifeExt;
+  // Either the Mac's GTSs or a content hook (never both: mac.hpp).
+  if (mGtsCoordinator) mGtsManager.UpdateBeacon(aFields);
   if (mBeaconContent != nullptr) mBeaconContent->UpdateBeacon(aFields);
 }
 
@@ -175,6 +182,7 @@ void Mac::HandleBeaconNotify(const TrackedBeacon& aBeacon) {
   mPib.beaconOrder = aBeacon.superframe.beaconOrder;
   mPib.superframeOrder = aBeacon.superframe.superframeOrder;
   mSlotted.UpdateSync(mTracker.Sync());
+  mGts.HandleBeacon(aBeacon, mTracker.Sync());  // descriptors, GTS windows (mac_gts.cpp)
   if (mScheduleClient != nullptr) mScheduleClient->HandleTrackedBeacon(aBeacon);
   mInBeaconWindow = false;
   ArmBeaconWindow();
@@ -193,6 +201,10 @@ void Mac::HandleSyncLoss(Status aReason) {
     mWaitingForBeacon = false;
     FinishCurrent(Status::kChannelAccessFailure, false);
   }
+  // A device that lost its coordinator's beacon loses its GTSs (7.5.7.6);
+  // frames waiting for one fail like those waiting for the CAP.
+  if (mGts.IsRequestPending()) mUpper.HandleMlmeGtsConfirm(mGtsRequest, Status::kNoData);
+  mGts.Clear(Status::kChannelAccessFailure);
   mUpper.HandleMlmeSyncLossIndication(aReason);
   UpdateReceiver();
 }

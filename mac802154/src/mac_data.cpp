@@ -22,6 +22,7 @@ Status Mac::McpsDataRequest(const ::bsn::mac::McpsDataRequest& aRequest) {
   frame.ackRequest = aRequest.ackTx && !frame.dst.IsNone() && !frame.dst.IsBroadcast();
   frame.payload = aRequest.msdu;
   if (CalculateFrameLength(frame) > kMaxPsduLength) return Status::kFrameTooLong;
+  if (aRequest.gts) return McpsDataInGts(frame, aRequest);  // mac_gts.cpp
 
   if (aRequest.indirect) {
     frame.sequence = 0;  // assigned when the device polls

@@ -135,6 +135,11 @@ bool Mac::PreFilterRx(const phy::RxFrame& aRx) {
 void Mac::HandleRxDone(const phy::RxFrame& aRx) {
   // Slot frames of a streaming schedule are its own (group ACK, no per-frame ACK).
   if (mScheduleClient != nullptr && mScheduleClient->HandleScheduleRxFrame(aRx)) return;
+  // The ACK of a frame sent in a GTS (mac_gts.cpp).
+  if (mGts.HandleRxFrame(aRx)) {
+    ++mCounters.rxAcks;
+    return;
+  }
   if (PreFilterRx(aRx)) return;
   // ParseFrame reports a bad FCS before any structural fault: the radio's
   // word spares it the CRC.
@@ -175,7 +180,9 @@ void Mac::HandleRxDone(const phy::RxFrame& aRx) {
     return;
   }
   ++mCounters.rxFrames;
-  if (frame.ackRequest && !frame.dst.IsBroadcast() && !frame.dst.IsNone()) SendAck(frame);
+  // A frame without a destination got here only at the PAN coordinator
+  // (PassesFilter), to which it is addressed (GTS request, 7.3.9.1).
+  if (frame.ackRequest && !frame.dst.IsBroadcast() && (!frame.dst.IsNone() || mPib.panCoordinator)) SendAck(frame);
   // Security step (mac_security_step.cpp): before duplicate rejection, so a
   // forged sequence number cannot suppress the real sender's next frame.
   uint8_t plain[kMaxPsduLength];
@@ -236,6 +243,7 @@ void Mac::SendAck(const Frame& aFrame) {
 void Mac::HandleDataFrame(const Frame& aFrame, const phy::RxFrame& aRx) {
   const McpsDataIndication indication{aFrame.EffectiveSrcPanId(), aFrame.src, aFrame.dstPanId, aFrame.dst,
                                       aFrame.payload, aRx.lqi, aRx.rssiDbm, aFrame.sequence, aRx.sfdTime};
+  NoteGtsUse(aFrame, aRx);
   mUpper.HandleMcpsDataIndication(indication);
   if (mPollState == PollState::kWaitFrame) FinishPoll(Status::kSuccess);
 }
@@ -279,9 +287,9 @@ void Mac::HandleCommandFrame(const Frame& aFrame, const phy::RxFrame& aRx) {
       if (mPib.panCoordinator && aFrame.src.IsExtended()) mUpper.HandleMlmeOrphanIndication(aFrame.src.extendedAddress);
       break;
     case CommandId::kCoordinatorRealignment: HandleRealignmentForScan(aFrame); break;
+    case CommandId::kGtsRequest: HandleGtsRequestFrame(aFrame); break;
     case CommandId::kPanIdConflictNotification:
-    case CommandId::kGtsRequest:
-      break;  // beacon-enabled PAN features, not implemented
+      break;  // not implemented
   }
 }
 

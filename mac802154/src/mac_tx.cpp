@@ -187,6 +187,9 @@ void Mac::HandleTxComplete(const TxJob& aJob, Status aStatus, bool aFramePending
     case TxPurpose::kRealignment:
       mUpper.HandleMlmeCommStatusIndication(aJob.dst, aStatus);
       break;
+    case TxPurpose::kGtsRequest:
+      HandleGtsRequestTxDone(aStatus);
+      break;
     case TxPurpose::kBeacon:
     case TxPurpose::kBeaconRequest:
     case TxPurpose::kOrphanNotification:

@@ -31,6 +31,8 @@ struct Recorder : MacUpper {
   std::vector<TimeUs> dataConfirmTimes;
   std::vector<Status> syncLosses;
   std::vector<std::vector<uint8_t>> beaconPayloads;
+  std::vector<std::pair<GtsCharacteristics, Status>> gtsConfirms;
+  std::vector<std::pair<ShortAddress, GtsCharacteristics>> gtsIndications;
 
   Mac* mac = nullptr;
   Scheduler* scheduler = nullptr;
@@ -61,6 +63,12 @@ struct Recorder : MacUpper {
     commStatus.emplace_back(aDst, aStatus);
   }
   void HandleMlmeSyncLossIndication(Status aReason) override { syncLosses.push_back(aReason); }
+  void HandleMlmeGtsConfirm(const GtsCharacteristics& aCharacteristics, Status aStatus) override {
+    gtsConfirms.emplace_back(aCharacteristics, aStatus);
+  }
+  void HandleMlmeGtsIndication(ShortAddress aDevice, const GtsCharacteristics& aCharacteristics) override {
+    gtsIndications.emplace_back(aDevice, aCharacteristics);
+  }
   void HandleMlmeBeaconNotifyIndication(const PanDescriptor& aPan, ByteView aPayload) override {
     (void)aPan;
     beaconPayloads.emplace_back(aPayload.begin(), aPayload.end());
@@ -131,6 +139,17 @@ struct Star {
   std::unique_ptr<Node> coordinator;
   std::vector<std::unique_ptr<Node>> devices;
 };
+
+// MLME-START of a beacon-enabled PAN kPan on kChannel, first beacon at aStartTime.
+inline MlmeStartParams BeaconStart(uint8_t aBo, uint8_t aSo, TimeUs aStartTime) {
+  MlmeStartParams params;
+  params.panId = kPan;
+  params.channel = kChannel;
+  params.beaconOrder = aBo;
+  params.superframeOrder = aSo;
+  params.startTime = aStartTime;
+  return params;
+}
 
 inline McpsDataRequest DataTo(ShortAddress aDst, ByteView aMsdu, uint8_t aHandle, bool aAck = true) {
   McpsDataRequest request;

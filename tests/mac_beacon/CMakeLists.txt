@@ -13,5 +13,5 @@ set_tests_properties(mac_beacon_bench_sync_cli PROPERTIES LABELS interop TIMEOUT
 # SYNC-LOSS, slotted CSMA-CA in the CAP with the Mac's ACKs and retries),
 # and the BSN schedule's slots through the Mac.
 bsn_add_test(mac_beacon_mode_test
-  SOURCES mac_beacon_mode_test.cpp mac_bsn_schedule_test.cpp
+  SOURCES mac_beacon_mode_test.cpp mac_bsn_schedule_test.cpp mac_gts_test.cpp
   LIBS bsn_mac_beacon bsn_stack_sim)

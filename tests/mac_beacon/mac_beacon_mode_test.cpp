@@ -22,13 +22,7 @@ constexpr TimeUs kFirstBeacon = 10000;
 // A Star whose coordinator runs a beacon schedule.
 struct BeaconPan {
   BeaconPan(size_t aDevices, uint8_t aBo, uint8_t aSo, uint64_t aSeed = 11) : star(aDevices, aSeed), bo(aBo), so(aSo) {
-    MlmeStartParams params;
-    params.panId = kPan;
-    params.channel = kChannel;
-    params.beaconOrder = aBo;
-    params.superframeOrder = aSo;
-    params.startTime = kFirstBeacon;
-    start = star.coordinator->mac.MlmeStartRequest(params);
+    start = star.coordinator->mac.MlmeStartRequest(BeaconStart(aBo, aSo, kFirstBeacon));
   }
   Mac& Coordinator() { return star.coordinator->mac; }
   Node& Device(size_t aIndex) { return *star.devices[aIndex]; }

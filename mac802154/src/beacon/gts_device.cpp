@@ -18,7 +18,8 @@ GtsDevice::GtsDevice(Scheduler& aScheduler, phy::Radio& aRadio, GtsDeviceObserve
     : mScheduler(aScheduler),
       mRadio(aRadio),
       mObserver(aObserver),
-      mTimer(aScheduler, &Timer::Member<GtsDevice, &GtsDevice::HandleTimer>, this) {}
+      mTimer(aScheduler, &Timer::Member<GtsDevice, &GtsDevice::HandleTimer>, this),
+      mReceiveTimer(aScheduler, &Timer::Member<GtsDevice, &GtsDevice::HandleReceiveTimer>, this) {}
 
 Error GtsDevice::Request(const GtsCharacteristics& aCharacteristics, PanId aPanId, ShortAddress aOwnAddress,
                          uint8_t aSequence, SlottedCsmaTransmitter& aCsma, const SuperframeSync& aSync) {
@@ -40,26 +41,96 @@ Error GtsDevice::Request(const GtsCharacteristics& aCharacteristics, PanId aPanI
   ByteWriter writer(psdu, sizeof(psdu));
   BSN_RETURN_IF_ERROR(WriteFrame(frame, writer));
   BSN_RETURN_IF_ERROR(aCsma.Send(aSync, psdu, static_cast<uint8_t>(writer.Length()), true));
+  ExpectAnswer(aCharacteristics, aOwnAddress);
+  return Error::kNone;
+}
+
+void GtsDevice::ExpectAnswer(const GtsCharacteristics& aCharacteristics, ShortAddress aOwnAddress) {
   mOwnAddress = aOwnAddress;
   mRequest = aCharacteristics;
   mPending = aCharacteristics.allocation;  // A deallocation needs no descriptor
   mBeaconsWaited = 0;
-  if (!aCharacteristics.allocation && !aCharacteristics.receiveOnly) {
+  if (aCharacteristics.allocation) return;
+  if (aCharacteristics.receiveOnly) {
+    mRxGts = GtsDescriptor{};
+    mReceiveTimer.Stop();
+    mInReceiveGts = false;
+  } else {
     mTxGts = GtsDescriptor{};
-    mTimer.Stop();
+    if (!mInFlight && !mAwaitingAck) mTimer.Stop();
   }
-  return Error::kNone;
 }
 
-Error GtsDevice::Queue(const uint8_t* aPsdu, uint8_t aLength) {
+void GtsDevice::Clear(Status aStatus) {
+  mReceiveTimer.Stop();
+  mPending = false;
+  mTxGts = GtsDescriptor{};
+  mRxGts = GtsDescriptor{};
+  mInReceiveGts = false;
+  FlushQueue(aStatus);
+}
+
+void GtsDevice::Reset() {
+  mQueueCount = 0;
+  mQueueHead = 0;
+  Clear(Status::kSuccess);
+  mOwnAddress = 0xffff;
+}
+
+// The radio's TxDone for a frame on the air still comes; with mInFlight
+// cleared its owner treats it as nobody's.
+void GtsDevice::FlushQueue(Status aStatus) {
+  mTimer.Stop();
+  mAwaitingAck = false;
+  mInFlight = false;
+  while (mQueueCount > 0) FinishHead(aStatus);
+}
+
+void GtsDevice::DropFront(Status aStatus) {
+  if (mQueueCount == 0 || mInFlight || mAwaitingAck) return;
+  FinishHead(aStatus);
+}
+
+Error GtsDevice::Queue(const uint8_t* aPsdu, uint8_t aLength, uint8_t aHandle, ShortAddress aWindowOwner) {
   if (aLength == 0 || aLength > phy::kMaxPsduLength) return Error::kInvalidArgs;
   if (mQueueCount == kQueueCapacity) return Error::kNoBufs;
   Entry& entry = mQueue[(mQueueHead + mQueueCount) % kQueueCapacity];
   for (uint8_t i = 0; i < aLength; ++i) entry.psdu[i] = aPsdu[i];
   entry.length = aLength;
   entry.retries = 0;
+  entry.handle = aHandle;
+  entry.windowOwner = aWindowOwner;
   ++mQueueCount;
   return Error::kNone;
+}
+
+// A descriptor for this device in either direction: the answer to a
+// pending request, a reallocation (moved), or the GTS taken back (start 0).
+void GtsDevice::ApplyDescriptor(const GtsDescriptor& aDescriptor, bool& aAnswered) {
+  GtsDescriptor& mine = aDescriptor.receiveOnly ? mRxGts : mTxGts;
+  const bool answers = mPending && mRequest.allocation && mRequest.receiveOnly == aDescriptor.receiveOnly;
+  if (aDescriptor.startSlot == 0) {
+    if (answers) {
+      mPending = false;
+      aAnswered = true;
+      mObserver.HandleGtsConfirm(mRequest, Status::kDenied);
+    } else if (mine.length > 0) {
+      mine = GtsDescriptor{};  // Expired or taken back by the coordinator
+      if (aDescriptor.receiveOnly) {
+        mReceiveTimer.Stop();
+        mInReceiveGts = false;
+      }
+      mObserver.HandleGtsDeallocated(aDescriptor.receiveOnly);
+    }
+    return;
+  }
+  const bool wasNew = mine.length == 0;
+  mine = aDescriptor;
+  if (answers && wasNew) {
+    mPending = false;
+    aAnswered = true;
+    mObserver.HandleGtsConfirm(mRequest, Status::kSuccess);
+  }
 }
 
 void GtsDevice::HandleBeacon(const TrackedBeacon& aBeacon, const SuperframeSync& aSync) {
@@ -67,35 +138,39 @@ void GtsDevice::HandleBeacon(const TrackedBeacon& aBeacon, const SuperframeSync&
   bool answered = false;
   for (uint8_t i = 0; i < aBeacon.fields.gtsCount; ++i) {
     const GtsDescriptor& d = aBeacon.fields.gts[i];
-    if (d.shortAddress != mOwnAddress || d.receiveOnly) continue;  // receive GTSs not used by this device
-    if (d.startSlot == 0) {
-      if (mPending && mRequest.allocation && !mRequest.receiveOnly) {
-        mPending = false;
-        answered = true;
-        mObserver.HandleGtsConfirm(mRequest, Status::kDenied);
-      } else if (mTxGts.length > 0) {
-        mTxGts = GtsDescriptor{};  // Expired or taken back by the coordinator
-        mObserver.HandleGtsDeallocated(false);
-      }
-      continue;
-    }
-    const bool wasNew = mTxGts.length == 0;
-    mTxGts = d;  // New allocation or moved by a reallocation
-    if (mPending && wasNew) {
-      mPending = false;
-      answered = true;
-      mObserver.HandleGtsConfirm(mRequest, Status::kSuccess);
-    }
+    if (d.shortAddress == mOwnAddress) ApplyDescriptor(d, answered);
   }
   if (mPending && !answered && ++mBeaconsWaited >= kGtsDescPersistenceTime) {
     mPending = false;
     mObserver.HandleGtsConfirm(mRequest, Status::kNoData);
   }
-  if (mTxGts.length == 0 || mInFlight || mAwaitingAck) return;
+  const TimeUs slot = aSync.timing.SlotDurationUs();
+  if (mRxGts.length > 0) {
+    // Receiver on from the GTS's first slot boundary to its end (the
+    // coordinator's SHR comes aTurnaroundTime after the boundary at the earliest).
+    const TimeUs open = aBeacon.shrStart + aSync.timing.SlotStartUs(mRxGts.startSlot);
+    mReceiveEnd = open + slot * mRxGts.length;
+    mReceiveTimer.StartAt(open);
+  }
+  if (mTxGts.length == 0) return;
   // The first SHR on the GTS's first slot boundary (the radio adds aTurnaroundTime).
   const TimeUs start = aBeacon.shrStart + aSync.timing.SlotStartUs(mTxGts.startSlot);
-  mGtsEnd = start + aSync.timing.SlotDurationUs() * mTxGts.length;
-  mTimer.StartAt(start - phy::kTurnaroundUs);
+  ServeWindow(start, start + slot * mTxGts.length, kAnyWindow);
+}
+
+void GtsDevice::ServeWindow(TimeUs aStart, TimeUs aEnd, ShortAddress aOwner) {
+  if (mInFlight || mAwaitingAck) return;
+  mGtsEnd = aEnd;
+  mWindowOwner = aOwner;
+  mTimer.StartAt(aStart - phy::kTurnaroundUs);
+}
+
+void GtsDevice::HandleReceiveTimer() {
+  const bool open = mScheduler.Now() < mReceiveEnd;
+  if (open) mReceiveTimer.StartAt(mReceiveEnd);
+  if (open == mInReceiveGts) return;
+  mInReceiveGts = open;
+  mObserver.HandleGtsReceiveWindow(open);
 }
 
 void GtsDevice::HandleTimer() {
@@ -109,7 +184,7 @@ void GtsDevice::HandleTimer() {
       ++mCounters.retries;
     } else {
       ++mCounters.noAck;
-      PopHead();
+      FinishHead(Status::kNoAck);
     }
   }
   SendHeadOrStop();
@@ -123,11 +198,20 @@ void GtsDevice::PopHead() {
   --mQueueCount;
 }
 
+void GtsDevice::FinishHead(Status aStatus) {
+  const Entry& head = mQueue[mQueueHead];
+  const uint8_t handle = head.handle;
+  const uint8_t retries = head.retries;
+  PopHead();
+  mObserver.HandleGtsFrameDone(handle, aStatus, mLastSfdTime, retries);
+}
+
 // The transaction (frame, and its ACK aTurnaroundTime later when one is
 // requested) and its IFS must end within the GTS (7.5.7.3).
 void GtsDevice::SendHeadOrStop() {
   if (mQueueCount == 0) return;
   const Entry& head = mQueue[mQueueHead];
+  if (head.windowOwner != mWindowOwner) return;  // another device's window (coordinator side)
   const TimeUs shr = mScheduler.Now() + phy::kTurnaroundUs;
   TimeUs transaction = phy::FrameAirtimeUs(head.length);
   if (HeadWantsAck()) transaction += phy::kTurnaroundUs + phy::FrameAirtimeUs(kAckPsduLength);
@@ -140,35 +224,39 @@ void GtsDevice::SendHeadOrStop() {
 }
 
 void GtsDevice::HandleTxDone(Error aStatus, TimeUs aSfdTime) {
-  (void)aSfdTime;
   if (!mInFlight) return;
   mInFlight = false;
+  mLastSfdTime = aSfdTime;
   const uint8_t length = mQueue[mQueueHead].length;
   if (aStatus == Error::kNone) {
     if (HeadWantsAck()) {
       mAwaitingAck = true;
+      if (!mRadio.IsReceiving()) IgnoreError(mRadio.Receive());
       mTimer.StartAt(mScheduler.Now() + kAckWaitUs);
       return;
     }
     ++mCounters.sentInGts;
-    PopHead();
+    FinishHead(Status::kSuccess);
   }
   // The next frame after the IFS, less the turnaround the radio adds.
   mTimer.StartAt(mScheduler.Now() + IfsAfter(length) - phy::kTurnaroundUs);
 }
 
-void GtsDevice::HandleRxFrame(const phy::RxFrame& aFrame) {
-  if (!mAwaitingAck || aFrame.length != kAckPsduLength || aFrame.fcs == phy::RxFcs::kInvalid) return;
+bool GtsDevice::HandleRxFrame(const phy::RxFrame& aFrame) {
+  if (!mAwaitingAck || aFrame.length != kAckPsduLength || aFrame.fcs == phy::RxFcs::kInvalid) return false;
   Frame ack;
-  if (ParseFrame(ByteView(aFrame.psdu, aFrame.length), ack) != Error::kNone || !ack.IsAck() || !ack.fcsOk) return;
+  if (ParseFrame(ByteView(aFrame.psdu, aFrame.length), ack) != Error::kNone || !ack.IsAck() || !ack.fcsOk) {
+    return false;
+  }
   const Entry& head = mQueue[mQueueHead];
-  if (ack.sequence != head.psdu[2]) return;  // the sequence number follows the frame control
+  if (ack.sequence != head.psdu[2]) return false;  // the sequence number follows the frame control
   mAwaitingAck = false;
   const uint8_t length = head.length;
   ++mCounters.sentInGts;
-  PopHead();
+  FinishHead(Status::kSuccess);
   // The IFS follows the ACK (7.5.1.3).
   mTimer.StartAt(mScheduler.Now() + IfsAfter(length) - phy::kTurnaroundUs);
+  return true;
 }
 
 }  // namespace bsn::mac

@@ -3,6 +3,13 @@
 
 namespace bsn::mac {
 
+void GtsManager::Reset(const SuperframeTiming& aTiming) {
+  mTiming = aTiming;
+  mPermit = true;
+  mCount = 0;
+  mAnnouncementCount = 0;
+}
+
 GtsIndication GtsManager::HandleRequest(ShortAddress aDevice, const GtsCharacteristics& aCharacteristics) {
   GtsIndication indication{aDevice, aCharacteristics, Status::kSuccess, 0};
   const bool rx = aCharacteristics.receiveOnly;
@@ -53,8 +60,10 @@ uint8_t GtsManager::HandleSuperframeStart() {
   for (uint8_t i = 0; i < mCount;) {
     if (++mGts[i].idleSuperframes > ExpirySuperframes()) {
       Announce(mGts[i].device, mGts[i].receiveOnly, 0, mGts[i].length);
+      const Gts gone = mGts[i];
       Remove(i);
       ++expired;
+      if (mExpiryObserver != nullptr) mExpiryObserver->HandleGtsExpired(gone);
     } else {
       ++i;
     }

@@ -15,13 +15,16 @@
 // events), mac_tx.cpp (queue, CSMA-CA, ACK wait, retries), mac_rx.cpp
 // (filtering, ACK, duplicates, dispatch), mac_scan.cpp, mac_association.cpp
 // (association, disassociation, orphan/realignment), mac_indirect.cpp
-// (transaction queue, data requests, polling), mac_beacon_mode.cpp.
+// (transaction queue, data requests, polling), mac_beacon_mode.cpp,
+// mac_gts.cpp (MLME-GTS, data in GTSs).
 #pragma once
 
 #include <cstdint>
 
 #include "bsn/mac/beacon/beacon_tracker.hpp"
 #include "bsn/mac/beacon/beacon_transmitter.hpp"
+#include "bsn/mac/beacon/gts_device.hpp"
+#include "bsn/mac/beacon/gts_manager.hpp"
 #include "bsn/mac/beacon/slotted_csma_ca.hpp"
 #include "bsn/mac/csma_ca.hpp"
 #include "bsn/mac/duplicate_filter.hpp"
@@ -61,7 +64,9 @@ class MacScheduleClient {
 class Mac final : public phy::RadioObserver,
                   private BeaconTrackerObserver,
                   private SlottedCsmaObserver,
-                  private BeaconContent {
+                  private BeaconContent,
+                  private GtsDeviceObserver,
+                  private GtsExpiryObserver {
  public:
   // aRng drives CSMA-CA backoffs and the initial DSN/BSN (a seeded stream
   // in simulation). aExtendedAddress is aExtendedAddress of 7.4.1.
@@ -109,10 +114,13 @@ class Mac final : public phy::RadioObserver,
   const BeaconTracker& Tracker() const { return mTracker; }
   const BeaconTransmitter& BeaconSchedule() const { return mBeaconTx; }
   const SlottedCsmaCounters& SlottedCounters() const { return mSlotted.Counters(); }
-  // Beacon content hooks of a beacon-enabled coordinator (GtsManager, the
-  // BSN schedule): superframe/GTS fields and payload octets ahead of
-  // macBeaconPayload; and the network time stamped into each beacon.
-  void SetBeaconContent(BeaconContent* aContent) { mBeaconContent = aContent; }
+  // Beacon content hooks of a beacon-enabled coordinator (the BSN
+  // schedule): superframe/GTS fields and payload octets ahead of
+  // macBeaconPayload; and the network time stamped into each beacon. The
+  // Mac's own GTSs (MLME-START with gtsPermit) and a hook lay out the CFP
+  // each their own way, so they do not combine: INVALID_PARAMETER while
+  // the Mac runs GTSs (and MLME-START refuses gtsPermit with a hook set).
+  Status SetBeaconContent(BeaconContent* aContent);
   void SetBeaconTimeSource(const NetworkTimeSource* aSource);
   void SetScheduleClient(MacScheduleClient* aClient) { mScheduleClient = aClient; }
   // MLME-SCAN: ED, active or orphan scan over the channels of aChannelMask
@@ -134,6 +142,19 @@ class Mac final : public phy::RadioObserver,
   // MLME-POLL.request: data request to the coordinator; MLME-POLL.confirm
   // with SUCCESS when a frame came, NO_DATA when none was pending.
   Status MlmePollRequest(const MacAddress& aCoordAddress, PanId aCoordPanId);
+
+  // MLME-GTS.request (7.1.7.1, 7.5.7.1): a device tracking its PAN
+  // coordinator's beacon asks for (allocation) or gives back
+  // (deallocation) a GTS; the GTS request command goes in the CAP with
+  // slotted CSMA-CA, the ACK wait and retries. MLME-GTS.confirm follows.
+  // NO_SHORT_ADDRESS: macShortAddress 0xfffe/0xffff; NO_BEACON: not
+  // synchronised; INVALID_PARAMETER: a length of 0 or over 15, another
+  // request pending, or a deallocation of a GTS the device does not have.
+  Status MlmeGtsRequest(const GtsCharacteristics& aCharacteristics);
+  // The PAN coordinator's GTSs (MLME-START with gtsPermit) and a device's.
+  bool RunsGts() const { return mGtsCoordinator; }
+  const GtsManager& GtsAllocations() const { return mGtsManager; }
+  const GtsDevice& DeviceGts() const { return mGts; }
 
   // ---- MCPS ----
   Status McpsDataRequest(const ::bsn::mac::McpsDataRequest& aRequest);
@@ -173,6 +194,7 @@ class Mac final : public phy::RadioObserver,
     kDisassociation,
     kOrphanNotification,
     kRealignment,
+    kGtsRequest,
   };
   enum class TxState : uint8_t { kIdle, kBackoff, kCca, kTransmitting, kWaitAck };
   enum class RadioOp : uint8_t { kNone, kCca, kTx, kAck, kEd };
@@ -195,7 +217,7 @@ class Mac final : public phy::RadioObserver,
   SuperframeSync CurrentSync() const;
   void StartSlotted();
   void FailSlottedLater(Status aStatus);
-  bool RadioOwnedElsewhere() const { return mBeaconTx.IsTransmitting() || mSlotted.OwnsRadio(); }
+  bool RadioOwnedElsewhere() const { return mBeaconTx.IsTransmitting() || mSlotted.OwnsRadio() || mGts.OwnsRadio(); }
   void ArmBeaconWindow();
   void HandleBeaconWindowTimer();
   void HandleBeaconTxDone();
@@ -205,6 +227,20 @@ class Mac final : public phy::RadioObserver,
   void HandleSlottedTxDone(Status aStatus, TimeUs aSfdTime) override;
   void UpdateBeacon(BeaconFields& aFields) override;
   Error WriteBeaconPayload(MutableByteView aOut, uint8_t& aLength) override;
+
+  // mac_gts.cpp
+  void StartGts(const MlmeStartParams& aParams);
+  Status McpsDataInGts(Frame& aFrame, const ::bsn::mac::McpsDataRequest& aRequest);
+  void HandleGtsRequestFrame(const Frame& aFrame);
+  void HandleGtsRequestTxDone(Status aStatus);
+  void NoteGtsUse(const Frame& aFrame, const phy::RxFrame& aRx);
+  void ServeReceiveGts();
+  // GtsDeviceObserver, GtsExpiryObserver.
+  void HandleGtsConfirm(const GtsCharacteristics& aCharacteristics, Status aStatus) override;
+  void HandleGtsDeallocated(bool aReceiveOnly) override;
+  void HandleGtsFrameDone(uint8_t aHandle, Status aStatus, TimeUs aSfdTime, uint8_t aRetries) override;
+  void HandleGtsReceiveWindow(bool aOpen) override;
+  void HandleGtsExpired(const Gts& aGts) override;
 
   // mac.cpp
   void ResetState();
@@ -336,6 +372,14 @@ class Mac final : public phy::RadioObserver,
   Status mSlottedFailure = Status::kSuccess;  // confirmed from the backoff timer, not inside the request
   bool mInBeaconWindow = false;
   Timer mBeaconWindowTimer;
+
+  // GTSs (mac_gts.cpp): the manager on the PAN coordinator (beacon
+  // content while mGtsCoordinator), the GTS transmitter on both sides.
+  GtsManager mGtsManager;
+  GtsDevice mGts;
+  bool mGtsCoordinator = false;
+  bool mGtsRequestInFlight = false;  // the command is in the CAP queue
+  GtsCharacteristics mGtsRequest;
 };
 
 }  // namespace bsn::mac

@@ -24,6 +24,10 @@ struct McpsDataRequest {
   ByteView msdu;  // Copied before the call returns.
   uint8_t msduHandle = 0;
   bool ackTx = true;       // TxOptions bit 0
+  // TxOptions bit 1 (7.1.1.1): in a GTS, not the CAP. A device sends in its
+  // transmit GTS (the destination is its coordinator); the PAN coordinator
+  // sends in the destination device's receive GTS. INVALID_GTS: no such GTS.
+  bool gts = false;
   bool indirect = false;   // TxOptions bit 2 (coordinator only)
   // SecurityLevel/KeyIdMode/KeySource/KeyIndex (7.1.1.1.1); used when the
   // Mac has a MacFrameSecurity (Mac::SetFrameSecurity), ignored otherwise.
@@ -114,6 +118,19 @@ class MacUpper {
   // were confirmed CHANNEL_ACCESS_FAILURE. Call Mac::MlmeSyncRequest again
   // to search for the beacon.
   virtual void HandleMlmeSyncLossIndication(Status aReason) { (void)aReason; }
+  // MLME-GTS.confirm (7.1.7.2) on the device: SUCCESS (allocated, or the
+  // deallocation acknowledged), DENIED, NO_DATA (no descriptor within
+  // aGTSDescPersistenceTime beacons), NO_ACK, CHANNEL_ACCESS_FAILURE.
+  virtual void HandleMlmeGtsConfirm(const GtsCharacteristics& aCharacteristics, Status aStatus) {
+    (void)aCharacteristics, (void)aStatus;
+  }
+  // MLME-GTS.indication (7.1.7.3): on the PAN coordinator, a GTS allocated
+  // to aDevice or deallocated (by its request or by expiry); on a device
+  // (aDevice its own address), a GTS the coordinator took back. A
+  // deallocation has characteristics type 0.
+  virtual void HandleMlmeGtsIndication(ShortAddress aDevice, const GtsCharacteristics& aCharacteristics) {
+    (void)aDevice, (void)aCharacteristics;
+  }
 };
 
 // MLME-START.request (7.1.14.1) of a PAN coordinator. beaconOrder 15 (the
@@ -129,6 +146,10 @@ struct MlmeStartParams {
   uint8_t superframeOrder = 15;
   bool battLifeExt = false;
   TimeUs startTime = 0;
+  // macGTSPermit with a beacon schedule: the Mac runs the GTS manager
+  // (7.5.7) as the beacon's superframe and GTS fields. Not together with a
+  // beacon content hook (Mac::SetBeaconContent): INVALID_PARAMETER.
+  bool gtsPermit = false;
 };
 
 // MAC counters (frames, not octets).

@@ -37,10 +37,24 @@ struct GtsIndication {
   uint8_t startSlot;   // Allocated start slot (0 when denied)
 };
 
+// Told of each GTS the manager takes back because its device stopped
+// using it (the Mac turns it into MLME-GTS.indication).
+class GtsExpiryObserver {
+ protected:
+  ~GtsExpiryObserver() = default;  // never deleted through the interface: no heap in the core
+
+ public:
+  virtual void HandleGtsExpired(const Gts& aGts) = 0;
+};
+
 class GtsManager final : public BeaconContent {
  public:
   // aTiming: the PAN's orders (the CAP must keep aMinCAPLength).
   explicit GtsManager(const SuperframeTiming& aTiming) : mTiming(aTiming) {}
+
+  // A new PAN (MLME-START): no GTSs, nothing announced, permitted.
+  void Reset(const SuperframeTiming& aTiming);
+  void SetExpiryObserver(GtsExpiryObserver* aObserver) { mExpiryObserver = aObserver; }
 
   // macGTSPermit.
   void SetPermit(bool aPermit) { mPermit = aPermit; }
@@ -78,6 +92,7 @@ class GtsManager final : public BeaconContent {
   uint16_t ExpirySuperframes() const;
 
   SuperframeTiming mTiming;
+  GtsExpiryObserver* mExpiryObserver = nullptr;
   bool mPermit = true;
   Gts mGts[kMaxGts];
   uint8_t mCount = 0;
