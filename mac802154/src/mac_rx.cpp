@@ -38,34 +38,39 @@ uint16_t ReadLe16(const uint8_t* aBytes) { return static_cast<uint16_t>(aBytes[0
 // frames) is left to ParseFrame, which names the fault.
 bool PeekRxHeader(const phy::RxFrame& aRx, RxHeader& aHeader) {
   if (aRx.length < kFrameControlLength + kSequenceLength + kFcsLength || aRx.length > kMaxPsduLength) return false;
-  const uint16_t fc = ReadLe16(aRx.psdu);
+  const uint8_t* psdu = aRx.psdu;
+  const uint16_t fc = ReadLe16(psdu);
   const uint8_t type = fc & kFcTypeMask;
   const uint8_t version = (fc >> 12) & 0x3;
-  const uint8_t rawDstMode = (fc >> 10) & 0x3;
-  const uint8_t rawSrcMode = (fc >> 14) & 0x3;
+  const uint8_t dstMode = (fc >> 10) & 0x3;
+  const uint8_t srcMode = (fc >> 14) & 0x3;
   if (type == static_cast<uint8_t>(FrameType::kBeacon) || type > static_cast<uint8_t>(FrameType::kCommand)) return false;
   if (version > static_cast<uint8_t>(FrameVersion::k2006)) return false;
-  if (rawDstMode == kReservedAddressMode || rawSrcMode == kReservedAddressMode) return false;
-  const auto dstMode = static_cast<AddressMode>(rawDstMode);
-  const auto srcMode = static_cast<AddressMode>(rawSrcMode);
+  if (dstMode == kReservedAddressMode || srcMode == kReservedAddressMode) return false;
+  // PAN ID presence in a 2003/2006 frame (7.2.1.1.5, the 2006 table of
+  // LookupPanIdPresence): compression needs both addresses and drops the
+  // source PAN ID.
+  const bool compression = fc & kFcPanIdCompression;
+  const bool hasDst = dstMode != 0;
+  const bool hasSrc = srcMode != 0;
+  if (compression && !(hasDst && hasSrc)) return false;
+  const size_t headerLength = kFrameControlLength + kSequenceLength +
+                              (hasDst ? 2u + AddressLength(static_cast<AddressMode>(dstMode)) : 0u) +
+                              (hasSrc && !compression ? 2u : 0u) + AddressLength(static_cast<AddressMode>(srcMode));
+  if (headerLength + kFcsLength > aRx.length) return false;
   aHeader.type = static_cast<FrameType>(type);
   aHeader.securityEnabled = fc & kFcSecurity;
   aHeader.framePending = fc & kFcPending;
   aHeader.version = static_cast<FrameVersion>(version);
-  aHeader.sequence = aRx.psdu[kFrameControlLength];
-  const PanIdPresence presence = LookupPanIdPresence(aHeader.version, dstMode, srcMode, fc & kFcPanIdCompression);
-  if (!presence.valid) return false;
-  const size_t headerLength = kFrameControlLength + kSequenceLength + (presence.dstPanId ? 2u : 0u) +
-                              AddressLength(dstMode) + (presence.srcPanId ? 2u : 0u) + AddressLength(srcMode);
-  if (headerLength + kFcsLength > aRx.length) return false;
+  aHeader.sequence = psdu[kFrameControlLength];
   aHeader.headerLength = static_cast<uint8_t>(headerLength);
-  aHeader.hasDstPanId = presence.dstPanId;
-  const uint8_t* field = aRx.psdu + kFrameControlLength + kSequenceLength;
-  aHeader.dstPanId = presence.dstPanId ? ReadLe16(field) : 0;
-  if (presence.dstPanId) field += 2;
-  aHeader.dst.mode = dstMode;
-  if (dstMode == AddressMode::kShort) aHeader.dst.shortAddress = ReadLe16(field);
-  if (dstMode == AddressMode::kExtended) {
+  aHeader.hasDstPanId = hasDst;
+  const uint8_t* field = psdu + kFrameControlLength + kSequenceLength;
+  aHeader.dstPanId = hasDst ? ReadLe16(field) : 0;
+  field += 2;
+  aHeader.dst.mode = static_cast<AddressMode>(dstMode);
+  if (aHeader.dst.IsShort()) aHeader.dst.shortAddress = ReadLe16(field);
+  if (aHeader.dst.IsExtended()) {
     ExtendedAddress address = 0;
     for (int i = 7; i >= 0; --i) address = address << 8 | field[i];
     aHeader.dst.extendedAddress = address;

@@ -115,21 +115,14 @@ struct Medium::Memo {
 struct Medium::LossEntry {
   uint8_t channel = 0;  // 0: not computed
   double lossDb = 0.0;
+  // The last frame power received over this link (SignalPowerAtMw), for
+  // the transmit power and receive channel it was computed with: with fixed
+  // positions every frame of a link arrives at the same power.
+  bool hasPower = false;
+  uint8_t powerRxChannel = 0;
+  double powerTxDbm = 0.0;
+  double powerMw = 0.0;
 };
-
-double ChannelRejection::For(uint8_t aTxChannel, uint8_t aRxChannel) const {
-  const int spacing = aTxChannel > aRxChannel ? aTxChannel - aRxChannel : aRxChannel - aTxChannel;
-  switch (spacing) {
-    case 0:
-      return 0.0;
-    case 1:
-      return adjacentDb;
-    case 2:
-      return alternateDb;
-    default:
-      return farDb;
-  }
-}
 
 const char* RxOutcomeToString(RxOutcome aOutcome) {
   switch (aOutcome) {
@@ -249,6 +242,7 @@ double Medium::LossDbSlow(uint32_t aTx, uint32_t aRx, uint8_t aChannel) const {
     entry.lossDb = mModel->PathLossDb(mNodes[aTx].position, mNodes[aRx].position, LinkKey(aTx, aRx),
                                       ChannelCentreMhz(aChannel));
     entry.channel = aChannel;
+    entry.hasPower = false;  // computed from the old loss
   }
   return entry.lossDb;
 }
@@ -309,9 +303,22 @@ double Medium::SignalPowerAtMw(const Signal& aSignal, const NodeSlot& aSlot, uin
   if (aSignal.node == aNode || aSlot.radio == nullptr) return 0.0;
   const uint8_t rxChannel = aSlot.radio->GetChannel();
   if (aSignal.isFrame) {
+    const bool cacheable = mOverrides.empty() && mLossCacheStride == mNodes.size();
+    LossEntry* entry = cacheable ? &mLossCache[aSignal.node * mLossCacheStride + aNode] : nullptr;
+    if (entry != nullptr && entry->channel == aSignal.channel && entry->hasPower &&
+        entry->powerRxChannel == rxChannel && entry->powerTxDbm == aSignal.powerDbm) {
+      return entry->powerMw;  // the same sum as below, of the same terms
+    }
     const double lossDb = LossDbCached(aSignal.node, aNode, aSignal.channel);
     const double rejectionDb = mConfig.rejection.For(aSignal.channel, rxChannel);
-    return mMemo->dbmToMw(aSignal.powerDbm - lossDb - rejectionDb);
+    const double powerMw = mMemo->dbmToMw(aSignal.powerDbm - lossDb - rejectionDb);
+    if (entry != nullptr) {  // still valid: the cache is resized only when not cacheable
+      entry->hasPower = true;
+      entry->powerRxChannel = rxChannel;
+      entry->powerTxDbm = aSignal.powerDbm;
+      entry->powerMw = powerMw;
+    }
+    return powerMw;
   }
   const double fraction = WifiInterferer::InBandFraction(aSignal.centreMhz, aSignal.bandwidthMhz, rxChannel);
   if (fraction <= 0.0) return 0.0;
@@ -351,7 +358,10 @@ void Medium::RefreshPowers() {
 }
 
 void Medium::CloseChunks(TimeUs aNow) {
-  for (NodeSlot& slot : mNodes) CloseChunk(slot, aNow);
+  for (NodeSlot& slot : mNodes) {
+    // Nothing to close at a radio neither receiving nor measuring energy.
+    if (slot.rx.active || slot.measuring) CloseChunk(slot, aNow);
+  }
 }
 
 void Medium::CloseChunk(NodeSlot& aSlot, TimeUs aNow) {

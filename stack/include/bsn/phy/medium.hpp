@@ -34,7 +34,10 @@ struct ChannelRejection {
   double alternateDb = 45.0;  // +-10 MHz
   double farDb = 55.0;        // >= 15 MHz
   // Attenuation (dB) of a signal on aTxChannel seen on aRxChannel; 0 co-channel.
-  double For(uint8_t aTxChannel, uint8_t aRxChannel) const;
+  double For(uint8_t aTxChannel, uint8_t aRxChannel) const {
+    const int spacing = aTxChannel > aRxChannel ? aTxChannel - aRxChannel : aRxChannel - aTxChannel;
+    return spacing == 0 ? 0.0 : spacing == 1 ? adjacentDb : spacing == 2 ? alternateDb : farDb;
+  }
   // The standard's minimum figures (worst compliant receiver).
   static ChannelRejection StandardMinimum() { return ChannelRejection{0.0, 30.0, 30.0}; }
 };
