@@ -314,6 +314,8 @@ void Coordinator::AnswerStreamRequest(const nwk::ApsDataIndication& aIndication)
     ask.request.firstSampleOctets = request.first_sample_octets;
     ask.request.sampleOctets = request.sample_octets;
     ask.sample0TimeUs = request.sample0_time_us;
+    const NodeRecord* record = mNodes.FindByShort(aIndication.srcAddress);
+    ask.extendedAddress = record != nullptr ? record->ieeeAddress : 0;
     const mac::BsnAdmission admission = mBsn->Admit(aIndication.srcAddress, ask);
     response.status = ToStreamStatus(admission.status);
     response.stream = admission.status == mac::BsnAdmissionStatus::kAdmitted ? admission.stream : 0;

@@ -3,6 +3,7 @@
 
 #include "bsn/app/frame_budget.hpp"
 #include "bsn/coordinator/coordinator.hpp"
+#include "bsn/mac/security/network_security.hpp"
 
 namespace bsn::coordinator {
 
@@ -31,6 +32,11 @@ CoordinatorBsnStreams::CoordinatorBsnStreams(Scheduler& aScheduler, mac::Mac& aM
 void CoordinatorBsnStreams::Start(mac::PanId aPanId) {
   mSchedule.reset();
   mSchedule.emplace(mScheduler, aPanId, mConfig.schedule, *this);
+  if (mConfig.schedule.secured && mMacSecurity != nullptr) {
+    const mac::KeyDescriptor* key = mMacSecurity->Tables().LookupKey(
+        mac::MakeIndexLookup(mac::KeyIdMode::kIndex, mMacSecurity->GetDefaultKeySource(), mac::kNetworkKeyIndex));
+    if (key != nullptr) mSchedule->EnableSecurity(*mAes, key->key);  // Else every slot frame is refused.
+  }
   for (mac::BsnSlotBatchRestorer& restorer : mRestorers) restorer = mac::BsnSlotBatchRestorer{};
 }
 
@@ -52,6 +58,7 @@ mac::BsnAdmission CoordinatorBsnStreams::Admit(mac::ShortAddress aAddress, const
     return result;
   }
   ++mCounters.admitted;
+  IgnoreError(mSchedule->SetStreamExtendedAddress(aAddress, aAsk.extendedAddress));
   mRestorers[result.stream] = mac::BsnSlotBatchRestorer{};
   const uint32_t period = (1000000u + aAsk.request.rateHz / 2u) / aAsk.request.rateHz;
   mRestorers[result.stream].Configure(period, aAsk.sample0TimeUs);

@@ -463,6 +463,13 @@ struct BodyNetwork::Impl {
 BodyNetworkResult BodyNetwork::Impl::Summarise() {
   BodyNetworkResult result;
   result.macMode = config.macMode == BodyMacMode::kBsn ? "bsn" : "nonbeacon";
+  if (coordinator && coordinator->BsnStreams() != nullptr && coordinator->BsnStreams()->Schedule() != nullptr) {
+    const mac::BsnStreamCoordinator& schedule = *coordinator->BsnStreams()->Schedule();
+    result.bsnSecured = schedule.Plan().Config().secured;
+    result.bsnSlotFrames = schedule.Counters().frames;
+    result.bsnSecurityFailures = schedule.Counters().securityFailures;
+    result.bsnReplayed = schedule.Counters().replayed;
+  }
   const int64_t fromUs = static_cast<int64_t>(config.kneeFromSeconds * 1e6);
   std::map<std::string, size_t> byLabel;
   std::vector<double> allLatencies;

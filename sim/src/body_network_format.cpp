@@ -55,6 +55,12 @@ std::string FormatBodyNetworkText(const BodyNetworkResult& aResult) {
       streams += (streams.empty() ? "" : ", ") + n.label + " " + state;
     }
     out << "bsn schedule: " << streams << "\n";
+    std::snprintf(line, sizeof(line), "bsn slot frames: %llu (%s), %llu refused by security, %llu replays\n",
+                  static_cast<unsigned long long>(aResult.bsnSlotFrames),
+                  aResult.bsnSecured ? "CCM* ENC-MIC-32" : "unsecured",
+                  static_cast<unsigned long long>(aResult.bsnSecurityFailures),
+                  static_cast<unsigned long long>(aResult.bsnReplayed));
+    out << line;
   }
   return out.str();
 }

@@ -94,6 +94,12 @@ TEST(BodyBsnTest, LowerBody7WalkingStreamsEverySampleInSlots) {
     EXPECT_TRUE(node.hasLink) << node.label;
   }
   EXPECT_EQ(streams.size(), 7u);  // seven different slots
+  // Every slot frame secured under the network key from the join, with the
+  // MAC's frame counter, and verified by the coordinator before use.
+  EXPECT_TRUE(result.bsnSecured);
+  EXPECT_GT(result.bsnSlotFrames, 7u * 100u);
+  EXPECT_EQ(result.bsnSecurityFailures, 0u);
+  EXPECT_EQ(result.bsnReplayed, 0u);
   EXPECT_GE(static_cast<double>(delivered) / static_cast<double>(taken), 0.999);
   EXPECT_GT(result.kneePairsLeft, 300u);
   EXPECT_GT(result.kneePairsRight, 300u);
@@ -111,14 +117,15 @@ TEST(BodyBsnTest, SameSeedSameBytesOtherSeedOtherBytes) {
 }
 
 // Admission over the air (StreamRequest / StreamResponse in the CAP).
-// 200 Hz: the stated model's 13-sample batch (6 + 6 + 4 * 12 = 60 octets)
-// needs a 2 624 us slot; after the 15.36 ms CAP the slot area holds 17 of
-// them, 12 reserved for retransmissions, so 5 data slots: the 6th and 7th
-// nodes to ask are refused (superframe_full) and send nothing in slots.
+// 200 Hz: the stated model's 13-sample batch (6 + 6 + 4 * 12 = 60 octets),
+// secured (9 octets more), needs a 2 912 us slot; after the 15.36 ms CAP
+// the slot area holds 15 of them, 10 reserved for retransmissions, so 5
+// data slots: the 6th and 7th nodes to ask are refused (superframe_full)
+// and send nothing in slots.
 TEST(BodyBsnTest, StreamTheSuperframeCannotCarryIsRefused) {
   BodyNetworkConfig config = BsnWalk(3, 5.5);
   config.rateHz = 200;
-  config.bsnSchedule.retxSlots = 12;
+  config.bsnSchedule.retxSlots = 10;
   const BodyNetworkResult result = RunBodyNetwork(config);
   std::printf("%s", FormatBodyNetworkText(result).c_str());
   const HostView host = Decode(result.hostLinkBytes);

@@ -1,6 +1,10 @@
 // SlotStreamLink: beacons to the network clock and the stream device.
 #include "bsn/node/app/slot_stream_link.hpp"
 
+#include <cstring>
+
+#include "bsn/mac/security/network_security.hpp"
+
 namespace bsn::node {
 
 SlotStreamLink::SlotStreamLink(Scheduler& aScheduler, phy::Radio& aRadio, const mac::NetworkTimeSource& aLocalClock)
@@ -11,6 +15,20 @@ void SlotStreamLink::StartStream(const mac::BsnDeviceConfig& aConfig, uint32_t a
   mDevice.reset();
   mDevice.emplace(mScheduler, mRadio, mSource);
   mDevice->Configure(aConfig);
+  if (mMacSecurity != nullptr) {
+    // The network key as the MAC holds it now (key id mode 1 lookup of the
+    // network's key source and index); the slot frames use it implicitly.
+    const mac::KeyDescriptor* key = mMacSecurity->Tables().LookupKey(
+        mac::MakeIndexLookup(mac::KeyIdMode::kIndex, mMacSecurity->GetDefaultKeySource(), mac::kNetworkKeyIndex));
+    if (key != nullptr) {
+      mac::BsnDeviceSecurity security;
+      security.aes = mAes;
+      std::memcpy(security.key, key->key, sizeof(security.key));
+      security.extendedAddress = mOwnAddress;
+      security.frameCounter = &mMacSecurity->FrameCounter();
+      mDevice->SetSecurity(security);
+    }
+  }
   mSource.StartStream(aSamplePeriodUs, &mDevice->Counters().overflow);
   mStreaming = true;
 }

@@ -17,6 +17,7 @@
 #include "bsn/mac/beacon/bsn_slot_batch.hpp"
 #include "bsn/mac/beacon/bsn_stream_coordinator.hpp"
 #include "bsn/mac/mac.hpp"
+#include "bsn/mac/security/mac_security.hpp"
 #include "bsn/stack/scheduler.hpp"
 
 namespace bsn::coordinator {
@@ -34,6 +35,7 @@ struct CoordinatorBsnConfig {
 struct BsnStreamAsk {
   mac::BsnStreamRequest request;
   uint32_t sample0TimeUs = 0;  // network time mod 2^32
+  mac::ExtendedAddress extendedAddress = 0;  // the node's, for the nonces of a secured schedule
 };
 
 // The app profile's StreamStatus for an admission result.
@@ -58,6 +60,14 @@ class CoordinatorBsnStreams final : public mac::MacScheduleClient,
   CoordinatorBsnStreams(const CoordinatorBsnStreams&) = delete;
   CoordinatorBsnStreams& operator=(const CoordinatorBsnStreams&) = delete;
 
+  // A secured schedule (CoordinatorBsnConfig::schedule.secured) verifies
+  // the slot frames with the network key as aSecurity holds it when the
+  // schedule starts (CCM* ENC-MIC-32, key id mode 0; docs/streaming.md,
+  // "Security of slot frames"). Set before Start.
+  void SetSecurity(crypto::AesEngine& aAes, mac::MacSecurity& aSecurity) {
+    mAes = &aAes;
+    mMacSecurity = &aSecurity;
+  }
   // The network formed (or was restored) as aPanId: an empty schedule
   // from the next beacon on.
   void Start(mac::PanId aPanId);
@@ -90,6 +100,8 @@ class CoordinatorBsnStreams final : public mac::MacScheduleClient,
   CoordinatorBsnConfig mConfig;
   std::optional<mac::BsnStreamCoordinator> mSchedule;
   mac::BsnSlotBatchRestorer mRestorers[mac::kBsnMaxStreams];
+  crypto::AesEngine* mAes = nullptr;
+  mac::MacSecurity* mMacSecurity = nullptr;
   // The last slot frame's reception, for the NodeFrame of the batch it brought.
   int8_t mLastRssiDbm = 0;
   uint8_t mLastLqi = 0;

@@ -99,6 +99,7 @@ class CoordinatorDevice {
     if (aBsn != nullptr) {
       mAdapter.SetBeaconOrders(aBsn->schedule.beaconOrder, aBsn->schedule.superframeOrder);
       mBsn.emplace(aScheduler, mMac, mApp, *aBsn);
+      if (aSecurity.enabled) mBsn->SetSecurity(mAes, mSecurity.Security());
       mApp.SetBsnStreams(&*mBsn);
     }
   }

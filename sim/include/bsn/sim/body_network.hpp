@@ -72,6 +72,13 @@ struct BodyNodeResult {
 
 struct BodyNetworkResult {
   std::string macMode = "nonbeacon";  // or "bsn"
+  // mac_mode bsn, the coordinator's schedule: slot frames secured (CCM*
+  // ENC-MIC-32), slot frames from admitted streams, and those refused
+  // before use (MIC, level, unsecured: securityFailures; old counter: replayed).
+  bool bsnSecured = false;
+  uint64_t bsnSlotFrames = 0;
+  uint64_t bsnSecurityFailures = 0;
+  uint64_t bsnReplayed = 0;
   std::vector<BodyNodeResult> nodes;
   uint64_t samplesExpected = 0;
   uint64_t samplesReceived = 0;

@@ -29,6 +29,7 @@ enum class BodyMacMode : uint8_t { kNonbeacon, kBsn };
 inline mac::BsnScheduleConfig MakeBodyBsnSchedule() {
   mac::BsnScheduleConfig schedule;
   schedule.superframeOrder = 1;
+  schedule.secured = true;  // CCM* ENC-MIC-32 under the network key (docs/streaming.md)
   return schedule;
 }
 
@@ -74,7 +75,7 @@ struct BodyNetworkConfig {
   double kneeFromSeconds = 5.0;
   BodyMacMode macMode = BodyMacMode::kNonbeacon;
   // The schedule of mac_mode bsn: BO 2 (61.44 ms), 2 retransmission slots,
-  // unsecured slot frames, and SO 1, a 15.36 ms CAP (final CAP slot 7):
+  // secured slot frames, and SO 1, a 15.36 ms CAP (final CAP slot 7):
   // joins, network keys and the nodes' reports share it (with SO 0's
   // 7.68 ms CAP a coordinator's queue of key frames outlasted the nodes'
   // association waits); the slot area still holds 24 slots at 50 Hz.

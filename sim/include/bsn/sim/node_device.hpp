@@ -176,6 +176,9 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
       mMac.SetScheduleClient(&mSlotLink);
       mApp.SetOrientationSink(&mSlotLink.Source());
       mUplink.SetStreamResponseObserver(&mStreamClient);
+      if (aConfig.security != NodeSecurityMode::kNone) {
+        mSlotLink.SetMacSecurity(mAes, mJoiner.Security(), aConfig.ieeeAddress);
+      }
       mStreamClient.SetModel(node::SlotStreamModel{aConfig.bsnHeaderOctets, aConfig.bsnFirstSampleOctets,
                                                    aConfig.bsnSampleOctets});
     }

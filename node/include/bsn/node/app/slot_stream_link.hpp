@@ -16,6 +16,7 @@
 #include "bsn/mac/beacon/bsn_stream_device.hpp"
 #include "bsn/mac/beacon/network_clock.hpp"
 #include "bsn/mac/mac.hpp"
+#include "bsn/mac/security/mac_security.hpp"
 #include "bsn/node/app/node_interfaces.hpp"
 #include "bsn/node/app/slot_batch_source.hpp"
 
@@ -34,6 +35,16 @@ class SlotStreamLink final : public mac::MacScheduleClient, public NetworkClock 
   // 0, empty ring) and with the index in the first batch: the coordinator
   // starts the stream anew. Until then, or after Stop, nothing goes out.
   void StartStream(const mac::BsnDeviceConfig& aConfig, uint32_t aSamplePeriodUs);
+  // Secured slot frames (a schedule that announces them): CCM* ENC-MIC-32
+  // under the network key the node's MAC holds in aSecurity (taken when a
+  // stream starts), nonces from aOwnAddress and the MAC's own outgoing
+  // frame counter, so CAP frames and slot frames never share a nonce.
+  // Without it a secured schedule's slots stay silent.
+  void SetMacSecurity(crypto::AesEngine& aAes, mac::MacSecurity& aSecurity, mac::ExtendedAddress aOwnAddress) {
+    mAes = &aAes;
+    mMacSecurity = &aSecurity;
+    mOwnAddress = aOwnAddress;
+  }
   void StopStream();
   bool IsStreaming() const { return mStreaming; }
   bool IsClockSynchronised() const { return mDiscipline.IsSynchronised(); }
@@ -57,6 +68,9 @@ class SlotStreamLink final : public mac::MacScheduleClient, public NetworkClock 
   SlotBatchSource mSource;
   std::optional<mac::BsnStreamDevice> mDevice;  // one per admitted stream
   mac::BsnDeviceCounters mNoCounters;
+  crypto::AesEngine* mAes = nullptr;
+  mac::MacSecurity* mMacSecurity = nullptr;
+  mac::ExtendedAddress mOwnAddress = 0;
   mac::ClockDiscipline mDiscipline;
   bool mStreaming = false;
 };
