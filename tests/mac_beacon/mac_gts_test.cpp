@@ -10,6 +10,7 @@
 
 #include <cstdlib>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "../mac/mac_sim_util.hpp"
@@ -327,6 +328,35 @@ TEST(MacGts, PrimitiveAndStartRefusals) {
   EXPECT_EQ(other.coordinator->mac.MlmeStartRequest(params), Status::kInvalidParameter);
   params.gtsPermit = false;
   EXPECT_EQ(other.coordinator->mac.MlmeStartRequest(params), Status::kSuccess);
+}
+
+// Allocation in both directions and data each way; the air as (node, SHR
+// time, octets).
+using Air = std::vector<std::tuple<uint32_t, TimeUs, std::vector<uint8_t>>>;
+Air GtsRunAir(uint64_t aSeed) {
+  GtsPan pan(2, 3, 3, aSeed);
+  for (size_t i = 0; i < 2; ++i) EXPECT_EQ(pan.Sync(i), Status::kSuccess);
+  pan.RunToNextCap();
+  EXPECT_TRUE(RequestGts(pan, 0, Allocate(2)));
+  EXPECT_TRUE(RequestGts(pan, 1, Allocate(1, true)));
+  const uint8_t msdu[] = {1, 2, 3};
+  for (uint8_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(pan.Device(0).McpsDataRequest(InGts(DataTo(0x0000, ByteView(msdu, 3), k))), Status::kSuccess);
+    EXPECT_EQ(pan.Coordinator().McpsDataRequest(InGts(DataTo(0x0002, ByteView(msdu, 3), k))), Status::kSuccess);
+    pan.RunSuperframes(1);
+  }
+  pan.RunSuperframes(2);
+  EXPECT_EQ(pan.CoordinatorUpper().received.size(), 3u);
+  EXPECT_EQ(pan.Upper(1).received.size(), 3u);
+  Air air;
+  for (const AirLog::Tx& tx : pan.star.air.frames) air.emplace_back(tx.node, tx.start, tx.psdu);
+  return air;
+}
+
+TEST(MacGts, SameSeedSameAir) {
+  const auto first = GtsRunAir(9);
+  EXPECT_EQ(first, GtsRunAir(9));
+  EXPECT_NE(first, GtsRunAir(10));  // the seed matters (CSMA-CA backoffs, DSN)
 }
 
 // tshark prints flags as 1/0 (newer) or True/False (older).
