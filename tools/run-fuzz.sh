@@ -25,6 +25,7 @@ declare -A corpus=(
   [aps_frame_fuzz]=nwk/corpus/aps_frame
   [host_link_deframer_fuzz]=app_profile/corpus/host_link_deframer_fuzz
   [coordinator_host_input_fuzz]=coordinator/corpus/coordinator_host_input_fuzz
+  [trust_centre_frames_fuzz]=coordinator/corpus/trust_centre_frames_fuzz
   [host_decoder_fuzz]=host_sdk/corpus/host_decoder_fuzz
   [recording_reader_fuzz]=host_sdk/corpus/recording_reader_fuzz
   [scenario_fuzz]=sim/corpus/scenario_fuzz

@@ -10,6 +10,7 @@
 #include "bsn/nwk/aps_data_service.hpp"
 #include "bsn/nwk/nlme.hpp"
 #include "bsn/stack/virtual_scheduler.hpp"
+#include "null_mac.hpp"
 
 namespace {
 
@@ -19,27 +20,6 @@ using namespace bsn::nwk;
 void Check(bool aCondition) {
   if (!aCondition) std::abort();
 }
-
-struct NullMac final : MlmeSap, McpsDataSink {
-  uint64_t ExtendedAddress() const override { return 0x00124b0000000001; }
-  Error StartEdScan(uint32_t) override { return Error::kNone; }
-  Error StartActiveScan(uint32_t) override { return Error::kNone; }
-  Error StartNetwork(uint16_t, uint8_t, bool) override { return Error::kNone; }
-  Error Associate(uint8_t, uint16_t, uint16_t, uint8_t) override { return Error::kNone; }
-  Error RespondAssociation(uint64_t, uint16_t, uint8_t) override { return Error::kNone; }
-  void SetShortAddress(uint16_t) override {}
-  void SetPanId(uint16_t) override {}
-  void SetChannel(uint8_t) override {}
-  void SetAssociationPermit(bool) override {}
-  void SetBeaconPayload(ByteView) override {}
-  void Reset() override {}
-  Error SendMacData(uint16_t, ByteView aMsdu) override {
-    Check(aMsdu.size <= kMaxNwkFrameLength);
-    ++sent;
-    return Error::kNone;
-  }
-  uint64_t sent = 0;
-};
 
 struct Sink final : NlmeObserver, ApsObserver {
   void HandleNetworkFormed(Error) override {}
@@ -55,7 +35,7 @@ struct Sink final : NlmeObserver, ApsObserver {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* aData, size_t aSize) {
   VirtualScheduler scheduler(1);
-  NullMac mac;
+  fuzz::NullMac mac;
   Rng rng = scheduler.CreateRng(1);
   Sink sink;
   NwkDataService data(scheduler, mac, rng);
