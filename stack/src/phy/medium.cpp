@@ -301,14 +301,22 @@ const Position& Medium::NodePosition(uint32_t aNode) const { return mNodes[aNode
 
 double Medium::SignalPowerAtMw(const Signal& aSignal, const NodeSlot& aSlot, uint32_t aNode) const {
   if (aSignal.node == aNode || aSlot.radio == nullptr) return 0.0;
+  // Fast path (small enough to inline): the link's cached frame power.
+  if (aSignal.isFrame && mOverrides.empty() && mLossCacheStride == mNodes.size()) {
+    const LossEntry& entry = mLossCache[aSignal.node * mLossCacheStride + aNode];
+    if (entry.hasPower && entry.channel == aSignal.channel && entry.powerRxChannel == aSlot.radio->GetChannel() &&
+        entry.powerTxDbm == aSignal.powerDbm) {
+      return entry.powerMw;  // the same sum as SignalPowerAtMwSlow's, of the same terms
+    }
+  }
+  return SignalPowerAtMwSlow(aSignal, aSlot, aNode);
+}
+
+double Medium::SignalPowerAtMwSlow(const Signal& aSignal, const NodeSlot& aSlot, uint32_t aNode) const {
   const uint8_t rxChannel = aSlot.radio->GetChannel();
   if (aSignal.isFrame) {
     const bool cacheable = mOverrides.empty() && mLossCacheStride == mNodes.size();
     LossEntry* entry = cacheable ? &mLossCache[aSignal.node * mLossCacheStride + aNode] : nullptr;
-    if (entry != nullptr && entry->channel == aSignal.channel && entry->hasPower &&
-        entry->powerRxChannel == rxChannel && entry->powerTxDbm == aSignal.powerDbm) {
-      return entry->powerMw;  // the same sum as below, of the same terms
-    }
     const double lossDb = LossDbCached(aSignal.node, aNode, aSignal.channel);
     const double rejectionDb = mConfig.rejection.For(aSignal.channel, rxChannel);
     const double powerMw = mMemo->dbmToMw(aSignal.powerDbm - lossDb - rejectionDb);
@@ -632,7 +640,10 @@ void Medium::EndSignal(uint32_t aSignalId) {
     frame.lqi = rx.lqi;
     frame.sfdTime = rx.sfdTime;
     frame.channel = rx.channel;
-    const bool fcsValid = rx.bitErrors == 0 ? rx.txFcsValid : RawFrameFcsOk(psdu, rx.length);
+    // CRC-16 detects every single-bit error: one flip of an intact frame fails it.
+    const bool fcsValid = rx.bitErrors == 0   ? rx.txFcsValid
+                          : rx.bitErrors == 1 && rx.txFcsValid ? false
+                                                               : RawFrameFcsOk(psdu, rx.length);
     frame.fcs = fcsValid ? RxFcs::kValid : RxFcs::kInvalid;
     mNodes[node].radio->DeliverFrame(frame);
   }

@@ -13,23 +13,6 @@ void TraceHasher::Mix(const void* aData, size_t aLength) {
   }
 }
 
-void TraceHasher::MixDouble(double aValue) {
-  if (!std::isfinite(aValue)) {
-    MixInt(aValue > 0 ? INT64_MAX : INT64_MIN);
-    return;
-  }
-  // std::llround, inline (the libm call was a third of the hasher's cost):
-  // half away from zero. Below 2^52 the truncation and the remainder are exact.
-  const double scaled = aValue * 1e6;
-  if (!(std::fabs(scaled) < 4.0e15)) {
-    MixInt(std::llround(scaled));
-    return;
-  }
-  const int64_t whole = static_cast<int64_t>(scaled);
-  const double rest = scaled - static_cast<double>(whole);
-  MixInt(rest >= 0.5 ? whole + 1 : (rest <= -0.5 ? whole - 1 : whole));
-}
-
 void TraceHasher::HandleTxStart(const TxTrace& aTx) {
   ++mEvents;
   MixInt(1);

@@ -192,6 +192,7 @@ class Medium {
   void RefreshPowers();
   void AddSignalPowers(const Signal& aSignal);
   double SignalPowerAtMw(const Signal& aSignal, const NodeSlot& aSlot, uint32_t aNode) const;
+  double SignalPowerAtMwSlow(const Signal& aSignal, const NodeSlot& aSlot, uint32_t aNode) const;
   double LossDbCached(uint32_t aTx, uint32_t aRx, uint8_t aChannel) const;
   double LossDbSlow(uint32_t aTx, uint32_t aRx, uint8_t aChannel) const;
   // Called right after AddSignalPowers(aSignal).

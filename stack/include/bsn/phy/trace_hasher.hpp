@@ -6,6 +6,7 @@
 // call.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "bsn/phy/medium.hpp"
@@ -27,7 +28,23 @@ class TraceHasher final : public MediumObserver {
     mHash = (mHash ^ static_cast<uint64_t>(aValue)) * 0x100000001b3ULL;
     mHash ^= mHash >> 29;
   }
-  void MixDouble(double aValue);
+  // Inline: two per rx outcome, at every receiver of every frame.
+  void MixDouble(double aValue) {
+    if (!std::isfinite(aValue)) {
+      MixInt(aValue > 0 ? INT64_MAX : INT64_MIN);
+      return;
+    }
+    // std::llround, inline (the libm call was a third of the hasher's cost):
+    // half away from zero. Below 2^52 the truncation and the remainder are exact.
+    const double scaled = aValue * 1e6;
+    if (!(std::fabs(scaled) < 4.0e15)) {
+      MixInt(std::llround(scaled));
+      return;
+    }
+    const int64_t whole = static_cast<int64_t>(scaled);
+    const double rest = scaled - static_cast<double>(whole);
+    MixInt(rest >= 0.5 ? whole + 1 : (rest <= -0.5 ? whole - 1 : whole));
+  }
 
   uint64_t mHash = 0xcbf29ce484222325ULL;
   uint64_t mEvents = 0;
