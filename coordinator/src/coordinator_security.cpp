@@ -216,11 +216,16 @@ void CoordinatorSecurity::HandleUpdateDevice(uint16_t aRouter, ByteView aNsdu) {
     ++mCounters.updatesRefused;  // The device gets no key; the router's table entry times out with it.
     return;
   }
+  // A device that joins again before its first frame (its key wait ended:
+  // JoinerSecurity) keeps its count of keys sent, so one that can never
+  // read them (a wrong install code) is still given up after
+  // kMaxRemoteKeySends (by the next ResendPendingKeys).
+  const uint8_t keysSent = slot->ieee == update.deviceIeee ? slot->keysSent : 0;
   // The application first: it reports the node (HandleChildJoined, which
-  // also ends any direct-child state of the device here).
+  // also ends any direct-child state of the device here, this slot too).
   if (mApp != nullptr) mApp->HandleChildJoined(update.deviceShort, update.deviceIeee);
-  *slot = RemoteJoiner{update.deviceIeee, update.deviceShort, aRouter, 0};
-  SendTunnelledKey(*slot, *mNwk);
+  *slot = RemoteJoiner{update.deviceIeee, update.deviceShort, aRouter, keysSent};
+  if (keysSent < kMaxRemoteKeySends) SendTunnelledKey(*slot, *mNwk);
 }
 
 void CoordinatorSecurity::SendRemoveDevice(uint64_t aIeee, uint16_t aRouter, nwk::NldeDataSink& aNwk) {

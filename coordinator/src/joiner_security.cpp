@@ -51,6 +51,13 @@ void JoinerSecurity::HandleJoined(const mac::Mac& aMac, uint16_t aParentShort) {
     // Joining through a router: it may send us its relayed frame unsecured.
     IgnoreError(mac::SetDeviceExempt(mSecurity, mParentIeee, true));
   }
+  if (!HasNetworkKey()) mKeyWaitTimer.StartIn(kKeyWaitTimeoutUs);
+}
+
+void JoinerSecurity::HandleKeyWaitTimer() {
+  if (HasNetworkKey()) return;
+  ++mCounters.keyWaitsExpired;
+  if (mObserver != nullptr) mObserver->HandleKeyWaitExpired();
 }
 
 void JoinerSecurity::HandleNwkData(uint16_t aSrc, uint16_t aDst, ByteView aNsdu, uint8_t aLqi) {
@@ -117,6 +124,7 @@ void JoinerSecurity::CompleteKeyInstall(TransportKey& aKey) {
   crypto::SecureZero(aKey.key, sizeof(aKey.key));
   mKeySequence = aKey.sequenceNumber;
   mHasNextKey = false;
+  mKeyWaitTimer.Stop();
   ++mCounters.keysInstalled;
   const bool first = mHook.IsJoining();
   mHook.SetJoining(false, mOwnIeee);

@@ -223,7 +223,7 @@ void EntryPoints(crypto::AesEngine& aAes, uint16_t aSrc, ByteView aNsdu) {
   Check(centreSink.sent == 0 && centreSink.childrenJoined == 0 && centre.Counters().updatesReceived == 0);
 
   Sink routerSink;
-  JoinerSecurity routerOwn(aAes, nullptr);
+  JoinerSecurity routerOwn(scheduler, aAes, nullptr);
   Check(routerOwn.InitWithNetworkKey(0x00124b00000000d0, kNetworkKey) == Error::kNone);
   routerOwn.Bind(routerSink, &routerSink);
   RouterSecurity router(routerOwn, routerSink, nlme);
@@ -236,7 +236,7 @@ void EntryPoints(crypto::AesEngine& aAes, uint16_t aSrc, ByteView aNsdu) {
   // A joiner before HandleJoined: its parent's address is 0xffff, which the
   // fuzzer may claim as the source (worst case: the frame is "from the parent").
   Sink joinerSink;
-  JoinerSecurity joiner(aAes, nullptr);
+  JoinerSecurity joiner(scheduler, aAes, nullptr);
   Check(joiner.InitWithInstallCode(0x00124b0000a10001, ByteView(kInstallCode, sizeof(kInstallCode))) == Error::kNone);
   joiner.Bind(joinerSink, &joinerSink);
   joiner.HandleNwkData(aSrc, 0x0002, frame, 200);

@@ -89,6 +89,7 @@ class FaultNetwork {
   void CoordinatorOff();
   void CoordinatorOn();
   coordinator::CoordinatorDevice* Coordinator() { return mCoordinator.get(); }
+  phy::SimRadio* CoordinatorRadio() { return mCoordinatorRadio.get(); }  // null while off
   // The network key the coordinator was given (for never-on-air checks).
   const uint8_t* NetworkKey() const { return mNetworkKey; }
   // The router (null without one, or while off); off destroys it, on

@@ -125,11 +125,12 @@ TEST(RouterAdmissionTest, UnknownDeviceIsSentAwayAndWrongInstallCodeGetsNoKey) {
             Error::kNone);
   sim::NodeDevice a(network.Scheduler(), network.Medium(), phy::Position{0.3, 0.05, 0.3}, truth, unknown);
   sim::NodeDevice b(network.Scheduler(), network.Medium(), phy::Position{0.3, -0.05, 0.3}, truth, wrongCode);
+  const coordinator::CoordinatorSecurityCounters& tc = network.Coordinator()->Security()->Counters();
+  const uint32_t keysSentBefore = tc.remoteKeysSent;
   ASSERT_EQ(a.Join(), Error::kNone);
   network.RunFor(100000);
   ASSERT_EQ(b.Join(), Error::kNone);
   network.RunFor(3000000);
-  const coordinator::CoordinatorSecurityCounters& tc = network.Coordinator()->Security()->Counters();
   EXPECT_GE(tc.remoteJoinsRefused, 1u);
   EXPECT_GE(network.Router()->ChildAdmission().Counters().removals, 1u);
   EXPECT_FALSE(a.Security().HasNetworkKey());
@@ -139,18 +140,27 @@ TEST(RouterAdmissionTest, UnknownDeviceIsSentAwayAndWrongInstallCodeGetsNoKey) {
   EXPECT_EQ(a.App().GetCounters().samplesTaken, 0u);
   EXPECT_EQ(b.App().GetCounters().samplesTaken, 0u);
   // The coordinator gives the device with the wrong code up after
-  // kMaxRemoteKeySends tunneled keys (one per second), freeing its slot.
+  // kMaxRemoteKeySends tunneled keys (one per second), freeing its slot,
+  // though the device ends its join after each key wait
+  // (coordinator::kKeyWaitTimeoutUs) and joins again (a new Update-Device
+  // keeps the count). A key sent while it is away (one at most: it is back
+  // within a resend interval) is lost, not refused.
   network.RunFor(8000000);
   EXPECT_EQ(network.Coordinator()->Security()->PendingRemoteJoiners(), 0u);
   EXPECT_EQ(tc.remoteJoinsExpired, 1u);
-  EXPECT_EQ(b.Security().Counters().keysRefused, coordinator::kMaxRemoteKeySends);
+  EXPECT_EQ(tc.remoteKeysSent, keysSentBefore + coordinator::kMaxRemoteKeySends);
+  const coordinator::JoinerCounters& joiner = b.Security().Counters();
+  EXPECT_GE(joiner.keyWaitsExpired, 1u);
+  EXPECT_LE(joiner.keysRefused, coordinator::kMaxRemoteKeySends);
+  EXPECT_GE(joiner.keysRefused + joiner.keyWaitsExpired, coordinator::kMaxRemoteKeySends);
   EXPECT_FALSE(b.IsJoined());  // and had its router send it away
   for (const coordinator::NodeRecord& record : network.Coordinator()->App().Nodes()) {
     EXPECT_FALSE(record.inUse && record.ieeeAddress == wrongCode.ieeeAddress) << "its node-table row is kept";
   }
   EXPECT_GE(network.Router()->ChildAdmission().Counters().removals, 2u);
-  std::printf("router admission refused: unknown device removed (%u Remove-Device), wrong install code: %u keys refused\n",
-              network.Router()->ChildAdmission().Counters().removals, b.Security().Counters().keysRefused);
+  std::printf("router admission refused: unknown device removed (%u Remove-Device), wrong install code: %u keys "
+              "refused, %u key waits expired\n",
+              network.Router()->ChildAdmission().Counters().removals, joiner.keysRefused, joiner.keyWaitsExpired);
   // The network's own nodes are unaffected.
   EXPECT_EQ(network.UnattributedSamples(), 0u);
   for (size_t i = 0; i < network.NodeCount(); ++i) EXPECT_GT(network.ReceivedCount(i), 100u) << "node " << i + 1;
@@ -357,6 +367,67 @@ TEST(RouterAdmissionTest, RouterChildrenFollowAKeyRotation) {
               network.Router()->ChildAdmission().Counters().switchKeysRelayed,
               static_cast<unsigned long long>(network.ReceivedCount(2) - before[2]),
               static_cast<unsigned long long>(network.ReceivedCount(3) - before[3]));
+}
+
+// A lost Update-Device (05-3474 4.6.3.2): the trust centre never hears of
+// the child, so no key is ever tunneled to it. The child's key wait
+// (apsSecurityTimeOutPeriod, coordinator::kKeyWaitTimeoutUs) ends its join:
+// it leaves, associates with the router again, and the router's second
+// Update-Device gets it its key. Without the key wait it stays joined
+// with no key for ever.
+TEST(RouterAdmissionTest, LostUpdateDeviceChildJoinsAgainAndGetsItsKey) {
+  FaultNetwork network(TwoBehindTheRouter());
+  ASSERT_TRUE(network.Start()) << network.JoinReport();
+  network.RunFor(1000000);
+  const size_t child = 3;
+  ASSERT_TRUE(network.IsRouterChild(child));
+  const coordinator::CoordinatorSecurityCounters& tc = network.Coordinator()->Security()->Counters();
+  const coordinator::RouterSecurityCounters& relay = network.Router()->ChildAdmission().Counters();
+  network.NodeOff(child);
+  network.RunFor(100000);
+  // Every frame between the router and the coordinator lost (both ways,
+  // MAC retries included) from the child's power-on until it is joined
+  // and the router has sent its Update-Device.
+  const uint32_t router = network.Router()->Radio().NodeId();
+  const uint32_t coordinator = network.CoordinatorRadio()->NodeId();
+  const uint32_t updatesSent = relay.updatesSent;
+  const uint32_t updatesReceived = tc.updatesReceived;
+  network.Medium().SetLinkFrameErrorRate(router, coordinator, 1.0);
+  network.NodeOn(child);
+  ASSERT_GE(network.RunUntil([&] { return network.Node(child)->IsJoined() && relay.updatesSent > updatesSent; },
+                             3000000),
+            0)
+      << network.JoinReport();
+  network.RunFor(100000);  // the Update-Device's MAC retries fail too
+  network.Medium().SetLinkFrameErrorRate(router, coordinator, 0.0);
+  const TimeUs lostAt = network.Now();
+  sim::NodeDevice& node = *network.Node(child);
+  ASSERT_EQ(relay.updatesSent, updatesSent + 1);
+  ASSERT_EQ(tc.updatesReceived, updatesReceived) << "the Update-Device got through: nothing was lost";
+  EXPECT_EQ(node.Nlme().ParentAddress(), network.Router()->ShortAddress());
+  EXPECT_FALSE(node.Security().HasNetworkKey());
+  EXPECT_TRUE(node.Security().IsWaitingForKey());
+  // Bound: the key wait, the join retry (0.2-0.6 s), association and one
+  // tunneled key, with a second to spare.
+  const TimeUs bound = coordinator::kKeyWaitTimeoutUs + 2000000;
+  const TimeUs keyed = network.RunUntil([&] { return node.Security().HasNetworkKey(); }, bound);
+  ASSERT_GE(keyed, 0) << "no key " << bound / 1000 << " ms after the Update-Device was lost";
+  std::printf("router admission: Update-Device lost, child keyed %.0f ms later (%u key wait expired, %u Update-Devices)\n",
+              keyed / 1000.0, node.Security().Counters().keyWaitsExpired, relay.updatesSent - updatesSent);
+  EXPECT_GE(network.Now() - lostAt, static_cast<TimeUs>(coordinator::kKeyWaitTimeoutUs) - 200000);
+  EXPECT_EQ(node.Security().Counters().keyWaitsExpired, 1u);
+  EXPECT_EQ(node.Security().Counters().keysInstalled, 1u);
+  EXPECT_EQ(relay.updatesSent, updatesSent + 2);
+  EXPECT_EQ(tc.updatesReceived, updatesReceived + 1);
+  EXPECT_EQ(node.Nlme().ParentAddress(), network.Router()->ShortAddress());
+  // It streams again (after its application's start), and the host
+  // knows it by its EUI-64.
+  network.RunFor(500000);
+  const uint64_t before = network.ReceivedCount(child);
+  network.RunFor(1000000);
+  EXPECT_GE(network.ReceivedCount(child) - before, 45u);
+  EXPECT_EQ(network.UnattributedSamples(), 0u);
+  EXPECT_EQ(network.Coordinator()->Security()->PendingRemoteJoiners(), 0u);
 }
 
 }  // namespace

@@ -20,6 +20,10 @@
 // next key, APS-secured under the key-transport key of our install code,
 // from our parent, is held until the parent's Switch-Key of that sequence
 // number (MAC-secured under the current key) makes it current.
+// Key wait (05-3474 4.6.3.2.3, apsSecurityTimeOutPeriod): a joiner that is
+// joined but holds no network key kKeyWaitTimeoutUs later gives up the
+// join (the observer leaves and joins again): a lost Update-Device or
+// Transport-Key is then retried from the start instead of never.
 #pragma once
 
 #include <cstdint>
@@ -30,6 +34,7 @@
 #include "bsn/mac/security/mac_security.hpp"
 #include "bsn/mac/security/network_security_hook.hpp"
 #include "bsn/nwk/nlde.hpp"
+#include "bsn/stack/scheduler.hpp"
 
 namespace bsn::coordinator {
 
@@ -44,11 +49,22 @@ class JoinerObserver {
   // the Switch-Key broadcast (rx off when idle) calls SwitchToNextKey
   // after kNextKeySelfSwitchDelay.
   virtual void HandleNextKeyHeld() {}
+  // Joined, but no network key came within kKeyWaitTimeoutUs: the join
+  // failed; leave and join again (a composition that does nothing stays
+  // joined without a key).
+  virtual void HandleKeyWaitExpired() {}
 };
 
 // Longer than a whole rotation at the coordinator (2 rounds of one
 // Transport-Key per 10 ms for at most 24 nodes, then the switch).
 constexpr uint32_t kNextKeySelfSwitchDelayUs = 1000000;
+
+// apsSecurityTimeOutPeriod for the network key. The trust centre sends it
+// again every status interval (1 s): 3 s lets two resends of a lost key
+// arrive before the joiner gives up, which it must do when no resend can
+// come (its router's Update-Device was lost: the trust centre never heard
+// of it).
+constexpr uint32_t kKeyWaitTimeoutUs = 3000000;
 
 struct JoinerCounters {
   uint32_t keysInstalled = 0;        // Transport-Key commands accepted.
@@ -58,12 +74,18 @@ struct JoinerCounters {
   uint32_t keySwitches = 0;          // Switch-Key commands that made the held key current.
   uint32_t switchesRefused = 0;      // Switch-Key commands without a held key of that sequence, or not from our parent.
   uint32_t unsecuredDropped = 0;     // Unsecured frames from an exempt parent that were not our APS-secured Transport-Key.
+  uint32_t keyWaitsExpired = 0;      // Joins given up: no network key kKeyWaitTimeoutUs after joining.
 };
 
 class JoinerSecurity final : public nwk::NldeObserver {
  public:
   // aStore persists the outgoing frame counter (nullptr: in memory only).
-  JoinerSecurity(crypto::AesEngine& aAes, mac::NonVolatileStore* aStore) : mAes(aAes), mSecurity(aAes, aStore), mHook(mSecurity) {}
+  // aScheduler runs the key wait.
+  JoinerSecurity(Scheduler& aScheduler, crypto::AesEngine& aAes, mac::NonVolatileStore* aStore)
+      : mAes(aAes),
+        mSecurity(aAes, aStore),
+        mHook(mSecurity),
+        mKeyWaitTimer(aScheduler, &Timer::Member<JoinerSecurity, &JoinerSecurity::HandleKeyWaitTimer>, this) {}
   JoinerSecurity(const JoinerSecurity&) = delete;
   JoinerSecurity& operator=(const JoinerSecurity&) = delete;
 
@@ -84,7 +106,11 @@ class JoinerSecurity final : public nwk::NldeObserver {
   // and, once installed, the network key.
   // Rejoined at the trust centre (short 0x0000), the MAC's coordinator
   // address is the old parent's: the trust centre's EUI-64 from its key is used.
+  // Without the network key yet, the key wait starts.
   void HandleJoined(const mac::Mac& aMac, uint16_t aParentShort);
+  // The node left (told to, or after its key wait): no key wait any more.
+  void HandleLeft() { mKeyWaitTimer.Stop(); }
+  bool IsWaitingForKey() const { return mKeyWaitTimer.IsRunning(); }
 
   bool HasNetworkKey() { return mac::HasNetworkKey(mSecurity); }
   // Makes the held next key current without a Switch-Key (see
@@ -111,6 +137,7 @@ class JoinerSecurity final : public nwk::NldeObserver {
   void CompleteKeyInstall(TransportKey& aKey);
   // True if the frame was a rotation command (consumed).
   bool HandleRotationCommand(uint16_t aSrc, ByteView aNsdu);
+  void HandleKeyWaitTimer();
 
   crypto::AesEngine& mAes;
   mac::MacSecurity mSecurity;
@@ -131,6 +158,7 @@ class JoinerSecurity final : public nwk::NldeObserver {
   uint32_t mParentApsFrameCounter = 0;  // Highest APS frame counter accepted from the parent (replays).
   bool mHaveParentApsFrameCounter = false;
   JoinerCounters mCounters;
+  Timer mKeyWaitTimer;
 };
 
 }  // namespace bsn::coordinator

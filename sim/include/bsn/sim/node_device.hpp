@@ -261,6 +261,7 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
   void HandleKeyWaitExpired() override { mJoinAgain = mJoined && mNlme.Leave(false) == Error::kNone; }
   void HandleLeft(bool aRejoin) override {
     mJoined = false;
+    mJoiner.HandleLeft();
     mApp.Stop();
     mStreamClient.Stop();
     // Told to leave and rejoin (e.g. by a coordinator that restarted): join again.

@@ -55,7 +55,7 @@ class RouterDevice final : public nwk::NlmeObserver,
                const RouterDeviceConfig& aConfig)
       : mConfig(aConfig),
         mRadio(aMedium, aPosition, aConfig.radio),
-        mJoiner(mAes, aConfig.frameCounterStore),
+        mJoiner(aScheduler, mAes, aConfig.frameCounterStore),
         mMac(aScheduler, mRadio, aScheduler.CreateRng(aConfig.streamId), aConfig.ieeeAddress, mAdapter),
         mNwkRng(aScheduler.CreateRng(aConfig.streamId + 1)),
         mNwk(aScheduler, mAdapter, mNwkRng),
@@ -102,6 +102,7 @@ class RouterDevice final : public nwk::NlmeObserver,
   bool IsJoined() const { return mJoined; }
   uint16_t ShortAddress() const { return mNlme.ShortAddress(); }
   mac::Mac& Mac() { return mMac; }
+  phy::SimRadio& Radio() { return mRadio; }
   const nwk::Nlme& Nlme() const { return mNlme; }
   const nwk::NwkDataService& Nwk() const { return mNwk; }
   coordinator::JoinerSecurity& Security() { return mJoiner; }
