@@ -242,6 +242,49 @@ TEST(MacGts, DeallocationByRequestGivesTheSlotsBack) {
   EXPECT_EQ(pan.star.air.OfType(FrameType::kCommand).size(), 2u);
 }
 
+// A device that loses the beacon loses its GTSs: frames waiting for the
+// transmit GTS end as CAP frames do after SYNC-LOSS.
+TEST(MacGts, SyncLossDropsTheGtsAndItsFrames) {
+  GtsPan pan(1, 3, 3);
+  ASSERT_EQ(pan.Sync(0), Status::kSuccess);
+  pan.RunToNextCap();
+  ASSERT_TRUE(RequestGts(pan, 0, Allocate(1)));
+  // At the end of a superframe (its GTS has passed): no more beacons.
+  pan.RunToBeaconOffset(pan.BeaconIndexAt(pan.star.scheduler.Now()) + 1, pan.timing.SuperframeDurationUs() - 500);
+  pan.Coordinator().MlmeResetRequest(true);
+  const uint8_t msdu[] = {9};
+  for (uint8_t handle = 1; handle <= 2; ++handle) {
+    ASSERT_EQ(pan.Device(0).McpsDataRequest(InGts(DataTo(0x0000, ByteView(msdu, 1), handle))), Status::kSuccess);
+  }
+  pan.RunSuperframes(6);
+  EXPECT_EQ(pan.Upper(0).syncLosses, std::vector<Status>{Status::kBeaconLoss});
+  ASSERT_EQ(pan.Upper(0).dataConfirms.size(), 2u);
+  for (const McpsDataConfirm& confirm : pan.Upper(0).dataConfirms) {
+    EXPECT_EQ(confirm.status, Status::kChannelAccessFailure);
+  }
+  EXPECT_FALSE(pan.Device(0).DeviceGts().HasTransmitGts());
+  EXPECT_TRUE(pan.star.air.OfType(FrameType::kData).empty());
+}
+
+// A frame queued for a receive GTS the device gives back before it came.
+TEST(MacGts, FrameForAReceiveGtsGivenBackEndsInvalidGts) {
+  GtsPan pan(1, 3, 3);
+  ASSERT_EQ(pan.Sync(0), Status::kSuccess);
+  pan.RunToNextCap();
+  ASSERT_TRUE(RequestGts(pan, 0, Allocate(1, true)));
+  pan.RunToNextCap();
+  const uint8_t msdu[] = {3};
+  ASSERT_EQ(pan.Coordinator().McpsDataRequest(InGts(DataTo(0x0001, ByteView(msdu, 1), 8))), Status::kSuccess);
+  ASSERT_EQ(pan.Device(0).MlmeGtsRequest(Deallocate(1, true)), Status::kSuccess);  // in this CAP
+  pan.RunSuperframes(2);
+  ASSERT_EQ(pan.Upper(0).gtsConfirms.size(), 2u);
+  EXPECT_EQ(pan.Upper(0).gtsConfirms[1].second, Status::kSuccess);
+  ASSERT_EQ(pan.CoordinatorUpper().dataConfirms.size(), 1u);
+  EXPECT_EQ(pan.CoordinatorUpper().dataConfirms[0].status, Status::kInvalidGts);
+  EXPECT_TRUE(pan.Upper(0).received.empty());
+  EXPECT_TRUE(pan.star.air.OfType(FrameType::kData).empty());
+}
+
 // 7.5.7.6: a GTS unused for 2·n superframes (n = 2^(8-BO) = 32 at BO 3)
 // is taken back; one used now and then is kept.
 TEST(MacGts, UnusedGtsExpiresAndAUsedOneStays) {
