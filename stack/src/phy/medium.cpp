@@ -494,27 +494,21 @@ void Medium::TryLock(uint32_t aNode, const Signal& aSignal) {
   const double sinr = signalMw / (noiseMw + interferenceMw);
   const double sinrDb = mMemo->ratioToDb(sinr);
 
-  RxTrace trace{};
-  trace.signalId = aSignal.id;
-  trace.txNode = aSignal.node;
-  trace.rxNode = aNode;
-  trace.time = mScheduler.Now();
-  trace.rxPowerDbm = mMemo->mwToDbm(signalMw);
-  trace.sinrDb = sinrDb;
-  trace.minSinrDb = sinrDb;
+  const double rxPowerDbm = mMemo->mwToDbm(signalMw);
 
   // Decision order: what the radio is doing first, then whether the SHR is
   // heard at all (802.15.4-2006 6.9: one frame at a time, half duplex).
+  RxOutcome outcome;
   if (radio.IsTransmitting()) {
-    trace.outcome = RxOutcome::kHalfDuplex;
+    outcome = RxOutcome::kHalfDuplex;
   } else if (!radio.IsListening()) {
-    trace.outcome = RxOutcome::kReceiverOff;
+    outcome = RxOutcome::kReceiverOff;
   } else if (slot.rx.active) {
-    trace.outcome = RxOutcome::kReceiverBusy;  // capture: the first frame keeps the receiver
-  } else if (trace.rxPowerDbm < radio.Config().sensitivityDbm) {
-    trace.outcome = RxOutcome::kBelowSensitivity;
+    outcome = RxOutcome::kReceiverBusy;  // capture: the first frame keeps the receiver
+  } else if (rxPowerDbm < radio.Config().sensitivityDbm) {
+    outcome = RxOutcome::kBelowSensitivity;
   } else if (sinrDb < radio.Config().minShrSinrDb) {
-    trace.outcome = RxOutcome::kShrNotDetected;
+    outcome = RxOutcome::kShrNotDetected;
   } else {
     Reception& rx = slot.rx;
     rx.active = true;
@@ -522,7 +516,7 @@ void Medium::TryLock(uint32_t aNode, const Signal& aSignal) {
     rx.txNode = aSignal.node;
     rx.signalMw = signalMw;
     rx.interferenceMw = interferenceMw;
-    rx.rxPowerDbm = trace.rxPowerDbm;
+    rx.rxPowerDbm = rxPowerDbm;
     rx.shrSinrDb = sinrDb;
     rx.minSinrDb = sinrDb;
     rx.minSinr = sinr;
@@ -540,6 +534,16 @@ void Medium::TryLock(uint32_t aNode, const Signal& aSignal) {
     std::memcpy(rx.psdu, aSignal.psdu, aSignal.length);
     return;  // the outcome is traced when the frame ends
   }
+  // Not locked: traced now (only what the decision saw).
+  RxTrace trace{};
+  trace.signalId = aSignal.id;
+  trace.txNode = aSignal.node;
+  trace.rxNode = aNode;
+  trace.outcome = outcome;
+  trace.time = mScheduler.Now();
+  trace.rxPowerDbm = rxPowerDbm;
+  trace.sinrDb = sinrDb;
+  trace.minSinrDb = sinrDb;
   EmitRx(trace);
 }
 
