@@ -402,8 +402,6 @@ TEST(MacGts, SameSeedSameAir) {
   EXPECT_NE(first, GtsRunAir(10));  // the seed matters (CSMA-CA backoffs, DSN)
 }
 
-// tshark prints flags as 1/0 (newer) or True/False (older).
-bool IsSet(const std::string& aCell) { return aCell == "1" || aCell == "True"; }
 
 TEST(MacGts, TsharkReadsTheRequestCommandsAndTheBeaconGtsFields) {
   if (std::system("tshark -v > /dev/null 2>&1") != 0) GTEST_SKIP() << "tshark not installed (tools/setup.sh)";

@@ -16,8 +16,6 @@
 namespace bsn::mac::test {
 namespace {
 
-// tshark prints flags as 1/0 (newer) or True/False (older).
-bool IsSet(const std::string& aCell) { return aCell == "1" || aCell == "True"; }
 
 TEST(TsharkBeacon, DissectorReadsSuperframeAndGtsFields) {
   if (std::system("tshark -v > /dev/null 2>&1") != 0) GTEST_SKIP() << "tshark not installed (tools/setup.sh)";

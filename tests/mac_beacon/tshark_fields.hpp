@@ -20,6 +20,9 @@ inline std::string RunCapture(const std::string& aCommand) {
   return out;
 }
 
+// tshark prints flags as 1/0 (newer) or True/False (older).
+inline bool IsSet(const std::string& aCell) { return aCell == "1" || aCell == "True"; }
+
 // One row per line; a trailing empty cell is kept, and rows are padded to
 // aMinCells so a missing last field reads as empty.
 inline std::vector<std::vector<std::string>> Rows(const std::string& aText, size_t aMinCells = 0) {
