@@ -169,6 +169,7 @@ struct BodyNetwork::Impl {
     std::vector<double> latencyMs;
     uint64_t lost = 0;
     int64_t maxClockErrorUs = 0;
+    std::vector<double> clockErrorsUs;  // mac_mode bsn: |stamp - true acquisition instant| per sample
   };
   // What a node did in boots that a reboot fault ended.
   struct PastBoots {
@@ -414,11 +415,21 @@ struct BodyNetwork::Impl {
     // How far the stamp is from the true time the sample was taken: the
     // node's crystal error accumulated since it was powered (a nonbeacon
     // node's stamp is its own clock's reading at the sample).
+    // A BSN node's stamp is the coordinator's rebuilt t(0) + index x
+    // period: its error is against the instant the node truly took that
+    // sample index (the node samples on the disciplined network clock).
     for (const std::unique_ptr<NodeDevice>& node : nodes) {
-      if (config.macMode == BodyMacMode::kBsn) break;  // stamped by the coordinator's restorer (see docs)
       if (!node || !node->IsJoined() || node->ShortAddress() != sample->header.shortAddress) continue;
-      const TimeUs error = stamp - node->LocalClock().ToTrue(stamp);
-      d.maxClockErrorUs = std::max<int64_t>(d.maxClockErrorUs, error < 0 ? -error : error);
+      TimeUs acquired = 0;
+      if (config.macMode != BodyMacMode::kBsn) {
+        acquired = node->LocalClock().ToTrue(stamp);
+      } else if (!node->SlotSampleInstants().InstantOf(sample->header.sampleIndex, acquired)) {
+        continue;
+      }
+      const TimeUs error = stamp - acquired;
+      const TimeUs magnitude = error < 0 ? -error : error;
+      d.maxClockErrorUs = std::max<int64_t>(d.maxClockErrorUs, magnitude);
+      if (config.macMode == BodyMacMode::kBsn) d.clockErrorsUs.push_back(static_cast<double>(magnitude));
     }
     // Latency: host receive time (virtual) minus the sample's time.
     d.latencyMs.push_back(static_cast<double>(scheduler.Now() - stamp) * 1e-3);
@@ -507,6 +518,9 @@ BodyNetworkResult BodyNetwork::Impl::Summarise() {
     r.samplesReceived = d.samples.size();
     r.samplesLost = d.lost;
     r.maxClockErrorMs = static_cast<double>(d.maxClockErrorUs) * 1e-3;
+    r.clockErrorMaxUs = static_cast<double>(d.maxClockErrorUs);
+    r.clockErrorP50Us = Percentile(d.clockErrorsUs, 0.50);
+    r.clockErrorP99Us = Percentile(d.clockErrorsUs, 0.99);
     r.deliveredPercent = r.samplesExpected == 0 ? 0.0
                                                 : 100.0 * static_cast<double>(r.samplesReceived) /
                                                       static_cast<double>(r.samplesExpected);

@@ -42,8 +42,13 @@ std::string FormatBodyNetworkText(const BodyNetworkResult& aResult) {
   std::string clocks;
   for (const BodyNodeResult& n : aResult.nodes) {
     if (n.crystalPpm == 0.0) continue;
-    std::snprintf(line, sizeof(line), "%s%s %+.1f ppm (stamps off by up to %.2f ms)", clocks.empty() ? "" : ", ",
-                  n.label.c_str(), n.crystalPpm, n.maxClockErrorMs);
+    if (aResult.macMode == "bsn") {
+      std::snprintf(line, sizeof(line), "%s%s %+.1f ppm (stamps off by p99 %.0f us, max %.0f us)",
+                    clocks.empty() ? "" : ", ", n.label.c_str(), n.crystalPpm, n.clockErrorP99Us, n.clockErrorMaxUs);
+    } else {
+      std::snprintf(line, sizeof(line), "%s%s %+.1f ppm (stamps off by up to %.2f ms)", clocks.empty() ? "" : ", ",
+                    n.label.c_str(), n.crystalPpm, n.maxClockErrorMs);
+    }
     clocks += line;
   }
   if (!clocks.empty()) out << "crystals: " << clocks << "\n";
@@ -82,6 +87,9 @@ std::string FormatBodyNetworkJson(const BodyNetworkResult& aResult) {
         << ",\"rms_yaw_deg\":" << JsonNumber(n.rmsYawDeg) << ",\"crystal_ppm\":" << JsonNumber(n.crystalPpm)
         << ",\"clock_error_ms\":" << JsonNumber(n.maxClockErrorMs);
     if (aResult.macMode == "bsn") {
+      out << ",\"clock_error_p50_us\":" << JsonNumber(n.clockErrorP50Us)
+          << ",\"clock_error_p99_us\":" << JsonNumber(n.clockErrorP99Us)
+          << ",\"clock_error_max_us\":" << JsonNumber(n.clockErrorMaxUs);
       out << ",\"stream\":" << JsonString(n.stream) << ",\"bsn_stream\":" << n.bsnStream
           << ",\"slot_frames\":" << n.slotFrames << ",\"slot_retransmissions\":" << n.slotRetransmissions;
     }

@@ -107,6 +107,30 @@ TEST(BodyBsnTest, LowerBody7WalkingStreamsEverySampleInSlots) {
   EXPECT_LE(result.kneeRmsErrorRightDeg, kKneeRmsLimitDeg);
 }
 
+// Network time (issue 9 item 3): nodes whose crystals run 40 ppm fast or
+// slow sample on the clock they discipline to the beacons, so the
+// coordinator's rebuilt times (t(0) + index x period) are the instants the
+// samples were truly taken. On their own crystals the stamps would drift
+// 40 us per second from the first batch on (over 200 us by the end here).
+TEST(BodyBsnTest, SamplesOnNetworkTimeDespiteCrystalError) {
+  BodyNetworkConfig config = BsnWalk(5, 10.0);
+  for (size_t i = 0; i < config.nodes.size(); ++i) config.nodes[i].crystalPpm = i % 2 == 0 ? 40.0 : -40.0;
+  const BodyNetworkResult result = RunBodyNetwork(config);
+  std::printf("%s", FormatBodyNetworkText(result).c_str());
+  const HostView host = Decode(result.hostLinkBytes);
+  for (const BodyNodeResult& node : result.nodes) {
+    ASSERT_EQ(node.stream, "admitted") << node.label;
+    const std::vector<uint64_t>& indices = host.indices.at(node.shortAddress);
+    ASSERT_GT(indices.size(), 3u * config.rateHz) << node.label;  // seconds of samples to drift over
+    EXPECT_EQ(indices.front(), 0u) << node.label;
+    for (size_t i = 1; i < indices.size(); ++i) ASSERT_EQ(indices[i], indices[i - 1] + 1) << node.label;
+    std::printf("%s %+.0f ppm: clock error p50 %.1f us, p99 %.1f us, max %.1f us\n", node.label.c_str(),
+                node.crystalPpm, node.clockErrorP50Us, node.clockErrorP99Us, node.clockErrorMaxUs);
+    EXPECT_LE(node.clockErrorP99Us, 10.0) << node.label;  // the issue's target
+    EXPECT_LE(node.clockErrorMaxUs, 20.0) << node.label;
+  }
+}
+
 TEST(BodyBsnTest, SameSeedSameBytesOtherSeedOtherBytes) {
   const BodyNetworkResult a = RunBodyNetwork(BsnWalk(11, 7.0));
   const BodyNetworkResult b = RunBodyNetwork(BsnWalk(11, 7.0));

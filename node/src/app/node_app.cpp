@@ -106,6 +106,8 @@ void NodeApp::Stop() {
 
 void NodeApp::StartSampling(TimeUs aFirstSampleTime) {
   mNextSampleTime = aFirstSampleTime;
+  mSampleGridOnNetworkTime = false;
+  FollowNetworkGrid();
   mSampleTimer.StartAt(mNextSampleTime);
 }
 
@@ -114,8 +116,32 @@ void NodeApp::StartSampling(TimeUs aFirstSampleTime) {
 void NodeApp::HandleSampleTimer() {
   const TimeUs sampleTime = mNextSampleTime;
   mNextSampleTime += mSamplePeriodUs;
+  mNextSampleNetworkTime += mSamplePeriodUs;
+  FollowNetworkGrid();
   mSampleTimer.StartAt(mNextSampleTime);
   TakeSample(sampleTime);
+}
+
+// With network time to follow, sample k is taken at the local time the
+// disciplined clock reaches first + k * period in network time, so the
+// samples keep the coordinator's period whatever the crystal's error. The
+// grid is anchored at the next sample once the clock can follow (the first
+// beacon), and again if the mapping moves the next sample by more than a
+// period (network time jumped: a restarted coordinator).
+void NodeApp::FollowNetworkGrid() {
+  if (!mSampleGridOnNetworkTime) mNextSampleNetworkTime = mClock.ToNetworkTime(mNextSampleTime);
+  TimeUs local = 0;
+  if (!mClock.LocalTimeAt(mNextSampleNetworkTime, local)) {
+    mSampleGridOnNetworkTime = false;
+    return;
+  }
+  const TimeUs shift = local - mNextSampleTime;
+  if (mSampleGridOnNetworkTime && (shift > mSamplePeriodUs || shift < -static_cast<TimeUs>(mSamplePeriodUs))) {
+    mNextSampleNetworkTime = mClock.ToNetworkTime(mNextSampleTime);
+    if (!mClock.LocalTimeAt(mNextSampleNetworkTime, local)) return;
+  }
+  mSampleGridOnNetworkTime = true;
+  mNextSampleTime = local;
 }
 
 void NodeApp::TakeSample(TimeUs aSampleTime) {

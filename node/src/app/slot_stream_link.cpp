@@ -55,4 +55,19 @@ uint64_t SlotStreamLink::ToNetworkTime(TimeUs aLocalTime) const {
   return static_cast<uint64_t>(network < 0 ? 0 : network);
 }
 
+bool SlotStreamLink::LocalTimeAt(uint64_t aNetworkTime, TimeUs& aLocalTime) const {
+  if (!mDiscipline.IsSynchronised()) return false;
+  const TimeUs target = static_cast<TimeUs>(aNetworkTime);
+  // network - local changes by the fitted rate (a crystal's error, far
+  // below 1e-3) across the correction, so each step shrinks the error by
+  // that factor: three reach the microsecond from any offset.
+  TimeUs local = target;
+  for (int i = 0; i < 3; ++i) local += target - mDiscipline.NetworkTime(local);
+  // The first microsecond whose (rounded) network time has reached it.
+  while (mDiscipline.NetworkTime(local) < target) ++local;
+  while (mDiscipline.NetworkTime(local - 1) >= target) --local;
+  aLocalTime = local;
+  return true;
+}
+
 }  // namespace bsn::node

@@ -56,8 +56,14 @@ struct BodyNodeResult {
   double crystalPpm = 0.0;       // the node's clock error as configured
   // Largest |decoded sample stamp - true time the sample was taken|: what
   // the crystal error did to the times the host sees (no TimeSync in a
-  // nonbeacon network, issue 9).
+  // nonbeacon network, issue 9; in mac_mode bsn the discipline's error).
   double maxClockErrorMs = 0.0;
+  // The same in microseconds, and (mac_mode bsn, where every stamp is the
+  // coordinator's t(0) + index x period in network time) its p50 / p99
+  // over the node's decoded samples; 0 in a nonbeacon network.
+  double clockErrorMaxUs = 0.0;
+  double clockErrorP50Us = 0.0;
+  double clockErrorP99Us = 0.0;
   double latencyP50Ms = 0.0;     // sample time to host receive time
   double latencyP99Ms = 0.0;
   // The node's last frame as the coordinator's node table holds it

@@ -8,8 +8,10 @@
 // commissioned with (Coordinator::CommissionNode(ieee, InstallCode())).
 // BSN schedule (bsnSlots, docs/streaming.md "Wiring into the body
 // network"): the node tracks the coordinator's beacons from its
-// association on, its application runs on the beacon-disciplined network
-// clock, and once admitted its orientation samples go in its BSN slots.
+// association on, its application samples on the beacon-disciplined
+// network clock (sample k when network time reaches first + k * period,
+// whatever its crystal's error), and once admitted its orientation samples
+// go in its BSN slots.
 #pragma once
 
 #include <cstdint>
@@ -34,6 +36,7 @@
 #include "bsn/phy/medium.hpp"
 #include "bsn/phy/sim_radio.hpp"
 #include "bsn/sim/crystal_clock.hpp"
+#include "bsn/sim/sample_instants.hpp"
 #include "bsn/sim/sim_board.hpp"
 #include "bsn/stack/virtual_scheduler.hpp"
 
@@ -141,6 +144,7 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
         mSensors(mLocalTruth, aConfig.streamId + 2),
         mLocalTime(mLocalClock),
         mSlotLink(aScheduler, mRadio, mLocalTime),
+        mSampleInstants(aScheduler, mSlotLink.Source()),
         mPoll(mMac),
         mLink(mMac.Counters()),
         mApp(aConfig.crystalPpm != 0.0 ? static_cast<Scheduler&>(mLocalClock) : aScheduler, mSensors, mUplink,
@@ -174,7 +178,7 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
       (void)mMac.MlmeSet(mac::PibAttribute::kMaxBe, 8);
       mAdapter.SetTrackBeacons(true);
       mMac.SetScheduleClient(&mSlotLink);
-      mApp.SetOrientationSink(&mSlotLink.Source());
+      mApp.SetOrientationSink(&mSampleInstants);
       mUplink.SetStreamResponseObserver(&mStreamClient);
       if (aConfig.security != NodeSecurityMode::kNone) {
         mSlotLink.SetMacSecurity(mAes, mJoiner.Security(), aConfig.ieeeAddress);
@@ -226,6 +230,8 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
 
   // --- BSN schedule ---
   const node::SlotStreamLink& SlotLink() const { return mSlotLink; }
+  // When each slot-stream sample was truly taken (the simulator's truth).
+  const SampleInstants& SlotSampleInstants() const { return mSampleInstants; }
   // The stream request and the coordinator's answer (Status(): admitted,
   // a refusal, or none yet).
   const node::SlotStreamClient& StreamClient() const { return mStreamClient; }
@@ -305,6 +311,7 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
   node::SimulatedSensorSource mSensors;
   CrystalTimeSource mLocalTime;
   node::SlotStreamLink mSlotLink;  // BSN schedule: attached to the Mac only with bsnSlots
+  SampleInstants mSampleInstants;  // BSN schedule: the app's samples on their way to mSlotLink
   node::LocalNetworkClock mClock;
   SimBoard mBoard;
   node::MacPollHook mPoll;

@@ -132,6 +132,7 @@ class NodeApp {
   void ResetBatches();
   void ApplyRate(uint16_t aRateHz);
   void StartSampling(TimeUs aFirstSampleTime);
+  void FollowNetworkGrid();
   bool StreamsOrientation() const;
   bool StreamsRaw() const;
 
@@ -174,6 +175,10 @@ class NodeApp {
   bool mStreaming = false;
   uint32_t mSamplePeriodUs = 10000;
   TimeUs mNextSampleTime = 0;
+  // On a clock with network time to follow (NetworkClock::LocalTimeAt):
+  // the next sample's network time; mNextSampleTime is the local time it is reached.
+  bool mSampleGridOnNetworkTime = false;
+  uint64_t mNextSampleNetworkTime = 0;
   uint32_t mSampleIndex = 0;  // Wraps at 2^32 (bsn_profile.proto first_sample_index).
 
   FilterSet mFilters;

@@ -34,6 +34,16 @@ class NetworkClock {
 
  public:
   virtual uint64_t ToNetworkTime(TimeUs aLocalTime) const = 0;
+  // The first local time at which network time reaches aNetworkTime, for a
+  // clock the application samples on (a BSN schedule's beacons: the
+  // coordinator rebuilds each sample's time from its index, so samples must
+  // fall on a fixed period in network time). false: this clock has no
+  // network time to follow yet; the application samples on its own clock.
+  virtual bool LocalTimeAt(uint64_t aNetworkTime, TimeUs& aLocalTime) const {
+    (void)aNetworkTime;
+    (void)aLocalTime;
+    return false;
+  }
 };
 
 // Where orientation samples go when the node streams in BSN schedule slots

@@ -60,6 +60,9 @@ class SlotStreamLink final : public mac::MacScheduleClient, public NetworkClock 
   // NetworkClock: the disciplined network time (the local time itself
   // before the first beacon).
   uint64_t ToNetworkTime(TimeUs aLocalTime) const override;
+  // The inverse, once a beacon has been heard: the application's samples
+  // then follow network time.
+  bool LocalTimeAt(uint64_t aNetworkTime, TimeUs& aLocalTime) const override;
 
  private:
   Scheduler& mScheduler;
