@@ -3,6 +3,7 @@
 
 #include "bsn/app/frame_budget.hpp"
 #include "bsn/coordinator/coordinator.hpp"
+#include "bsn/coordinator/joiner_security.hpp"
 #include "bsn/mac/security/network_security.hpp"
 
 namespace bsn::coordinator {
@@ -32,10 +33,8 @@ CoordinatorBsnStreams::CoordinatorBsnStreams(Scheduler& aScheduler, mac::Mac& aM
 void CoordinatorBsnStreams::Start(mac::PanId aPanId) {
   mSchedule.reset();
   mSchedule.emplace(mScheduler, aPanId, mConfig.schedule, *this);
-  if (mConfig.schedule.secured && mMacSecurity != nullptr) {
-    const mac::KeyDescriptor* key = mMacSecurity->Tables().LookupKey(
-        mac::MakeIndexLookup(mac::KeyIdMode::kIndex, mMacSecurity->GetDefaultKeySource(), mac::kNetworkKeyIndex));
-    if (key != nullptr) mSchedule->EnableSecurity(*mAes, key->key);  // Else every slot frame is refused.
+  if (const mac::KeyDescriptor* key = NetworkKey()) {
+    mSchedule->EnableSecurity(*mAes, key->key);  // Else every slot frame is refused.
   }
   for (mac::BsnSlotBatchRestorer& restorer : mRestorers) restorer = mac::BsnSlotBatchRestorer{};
 }
@@ -69,8 +68,34 @@ void CoordinatorBsnStreams::Release(mac::ShortAddress aAddress) {
   if (mSchedule) IgnoreError(mSchedule->Release(aAddress));
 }
 
+const mac::KeyDescriptor* CoordinatorBsnStreams::NetworkKey() const {
+  if (!mConfig.schedule.secured || mMacSecurity == nullptr) return nullptr;
+  return mMacSecurity->Tables().LookupKey(
+      mac::MakeIndexLookup(mac::KeyIdMode::kIndex, mMacSecurity->GetDefaultKeySource(), mac::kNetworkKeyIndex));
+}
+
+void CoordinatorBsnStreams::FollowNetworkKey() {
+  const mac::KeyDescriptor* key = NetworkKey();
+  if (key == nullptr || mSchedule->HasKey(key->key)) return;
+  // A rotation switched the MAC's key (CoordinatorSecurity::SwitchKey):
+  // the old key verifies a node's slot frames only until that node's first
+  // frame under the new one, and at most for as long as a node may take to
+  // switch. A node that misses the Switch-Key switches by itself
+  // kNextKeySelfSwitchDelayUs after its Transport-Key arrived, and that
+  // may still sit in our MAC queue at the switch (a 15 ms CAP per beacon
+  // interval drains it: up to about as long again; 120 ms measured in
+  // BodyBsnTest): twice the delay, plus two beacon intervals to the node's
+  // next slot (one beacon may be missed).
+  const TimeUs grace =
+      2 * static_cast<TimeUs>(kNextKeySelfSwitchDelayUs) + 2 * mSchedule->Plan().Timing().BeaconIntervalUs();
+  mSchedule->ChangeKey(key->key, grace);
+}
+
 bool CoordinatorBsnStreams::HandleScheduleRxFrame(const phy::RxFrame& aFrame) {
   if (!mSchedule) return false;
+  // Checked per frame, not per beacon: no slot frame is verified under a
+  // key the MAC no longer holds.
+  if (mAes != nullptr) FollowNetworkKey();
   mLastRssiDbm = aFrame.rssiDbm;
   mLastLqi = aFrame.lqi;
   return mSchedule->HandleRxFrame(aFrame);

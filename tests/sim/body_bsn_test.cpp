@@ -12,7 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "bsn/crypto/software_aes_engine.hpp"
 #include "bsn/host/decoder.hpp"
+#include "bsn/host/node_command.hpp"
+#include "bsn/mac/security/frame_ccm.hpp"
+#include "bsn/mac/security/network_security.hpp"
 #include "bsn/sim/body_network.hpp"
 #include "bsn/sim/node_device.hpp"
 
@@ -172,6 +176,138 @@ TEST(BodyBsnTest, StreamTheSuperframeCannotCarryIsRefused) {
   EXPECT_EQ(admitted, 5u);
   EXPECT_EQ(refused, 2u);
   EXPECT_NE(FormatBodyNetworkText(result).find("superframe_full"), std::string::npos);  // the user sees why
+}
+
+
+// The network key as a node's MAC holds it.
+std::vector<uint8_t> CurrentNetworkKey(NodeDevice& aNode) {
+  mac::MacSecurity& security = aNode.Security().Security();
+  const mac::KeyDescriptor* key = security.Tables().LookupKey(
+      mac::MakeIndexLookup(mac::KeyIdMode::kIndex, security.GetDefaultKeySource(), mac::kNetworkKeyIndex));
+  return key != nullptr ? std::vector<uint8_t>(key->key, key->key + sizeof(key->key)) : std::vector<uint8_t>{};
+}
+
+// A removal rotates the network key (docs/security.md "Key rotation"):
+// the schedule follows it (docs/streaming.md "Security of slot frames"),
+// the remaining nodes stream on under the new key, and the removed node,
+// which still holds the old one, cannot speak in another node's name.
+TEST(BodyBsnTest, KeyRotationReachesTheScheduleAndLocksOutTheRemovedNode) {
+  const BodyNetworkConfig config = BsnWalk(11, 14.0);
+  BodyNetwork network(config);
+  std::vector<uint8_t> bytes;
+  network.SetHostLinkHandler([&](TimeUs, ByteView aBytes) { bytes.insert(bytes.end(), aBytes.data, aBytes.data + aBytes.size); });
+  constexpr TimeUs kRemoveAt = 8000000;
+  network.RunUntil(kRemoveAt);
+  NodeDevice& removed = network.Node(6);
+  NodeDevice& victim = network.Node(1);
+  ASSERT_TRUE(removed.SlotLink().IsStreaming());
+  ASSERT_TRUE(victim.SlotLink().IsStreaming());
+  const std::vector<uint8_t> oldKey = CurrentNetworkKey(removed);
+  ASSERT_EQ(oldKey.size(), crypto::kAesKeySize);
+  const uint8_t channel = victim.Radio().GetChannel();
+  const uint16_t victimShort = victim.ShortAddress();
+  const uint64_t victimIeee = victim.Mac().GetExtendedAddress();
+  // Per node, the last sample index the host had before the removal.
+  const HostView beforeRemoval = Decode(bytes);
+
+  host::NodeCommand remove;
+  remove.kind = host::NodeCommand::Kind::kRemove;
+  remove.ieee = removed.Mac().GetExtendedAddress();
+  const std::vector<uint8_t> command = host::EncodeNodeCommand(remove, 1);
+  network.InjectHostBytes(ByteView(command.data(), command.size()));
+  // The removed node forges a batch in the victim's name: the victim's
+  // short address and nonce (its EUI-64), a frame counter far above any
+  // the victim used, under the old key. It has left and looks for no
+  // network (its radio may still be busy or elsewhere): sent at the next
+  // free moment, on the network's channel.
+  crypto::SoftwareAesEngine aes;
+  auto forge = [&](uint8_t aSequence) {
+    mac::Frame frame;
+    frame.type = static_cast<uint8_t>(mac::FrameType::kData);
+    frame.sequence = aSequence;
+    frame.dst = mac::MacAddress::None();
+    frame.srcPanId = victim.Mac().Pib().panId;
+    frame.src = mac::MacAddress::Short(victimShort);
+    const uint8_t forgedBatch[24] = {0x01, 0x02, 0x03, 0x04};
+    frame.payload = ByteView(forgedBatch, sizeof(forgedBatch));
+    frame.securityEnabled = true;
+    frame.version = mac::FrameVersion::k2006;
+    frame.security.level = mac::SecurityLevel::kEncMic32;
+    frame.security.keyIdMode = mac::KeyIdMode::kImplicit;
+    frame.security.frameCounter = 0x7fffffffu;
+    uint8_t psdu[phy::kMaxPsduLength];
+    size_t length = 0;
+    ASSERT_EQ(mac::WriteSecuredFrame(aes, oldKey.data(), victimIeee, frame, MutableByteView(psdu, sizeof(psdu)), length),
+              Error::kNone);
+    Error sent = Error::kBusy;
+    for (int i = 0; i < 200 && sent != Error::kNone; ++i) {
+      sent = removed.Radio().SetChannel(channel);
+      if (sent == Error::kNone) sent = removed.Radio().Transmit(psdu, static_cast<uint8_t>(length));
+      if (sent != Error::kNone) network.RunUntil(network.Now() + 1000);
+    }
+    ASSERT_EQ(sent, Error::kNone);
+  };
+
+  // The rotation: two rounds of Transport-Key, the Switch-Key, and each
+  // node's switch (by the broadcast, or by itself 1 s after its key).
+  auto allSwitched = [&] {
+    for (size_t i = 0; i < 6; ++i) {
+      if (network.Node(i).Security().Counters().keySwitches == 0) return false;
+    }
+    return true;
+  };
+  while (!allSwitched() && network.Now() < kRemoveAt + 2000000) network.RunUntil(network.Now() + 10000);
+  ASSERT_TRUE(allSwitched());
+  for (size_t i = 0; i < 6; ++i) EXPECT_NE(CurrentNetworkKey(network.Node(i)), oldKey) << i;
+  EXPECT_EQ(CurrentNetworkKey(removed), oldKey);  // it never got the new one
+  std::printf("every node switched %.2f s after the removal\n", (network.Now() - kRemoveAt) / 1e6);
+
+  // Forged while the coordinator still accepts the old key from nodes that
+  // have not switched (its grace ends at least 2 s after its own switch),
+  // but after the victim sent its slot frames under the new key: refused.
+  network.RunUntil(network.Now() + 200000);  // three beacon intervals: the victim's slots under the new key
+  ASSERT_LT(network.Now(), kRemoveAt + 2000000);
+  forge(200);
+  // Forged after the grace: the old key verifies nothing any more.
+  network.RunUntil(kRemoveAt + 3000000);
+  forge(201);
+  network.RunUntil(network.End());
+  const BodyNetworkResult result = network.Finish();
+  std::printf("%s", FormatBodyNetworkText(result).c_str());
+  const HostView host = Decode(result.hostLinkBytes);
+
+  // Both refused at the MIC (and the slot frames of the others all passed,
+  // under the old key before their switch and the new one after).
+  EXPECT_EQ(result.bsnSecurityFailures, 2u);
+  EXPECT_EQ(result.bsnReplayed, 0u);
+  // The removed node left and streams no more (the coordinator released
+  // its stream when the leave was confirmed, Coordinator::HandleChildLeft).
+  ASSERT_EQ(result.nodes.size(), 7u);
+  EXPECT_FALSE(result.nodes[6].joined);
+  EXPECT_NE(result.nodes[6].stream, "admitted");
+  EXPECT_FALSE(removed.SlotLink().IsStreaming());
+  // The others streamed on through the switch: every sample once, in order
+  // (the forged batch added none to the victim), and at least 99 % of the
+  // samples taken after the removal reached the host (but the last beacon
+  // interval's, still on their way).
+  const uint64_t inFlight = static_cast<uint64_t>(std::ceil(config.rateHz * 0.06144)) + 1;
+  for (size_t i = 0; i < 6; ++i) {
+    const uint16_t address = network.Node(i).ShortAddress();
+    const std::vector<uint64_t>& indices = host.indices.at(address);
+    for (size_t k = 1; k < indices.size(); ++k) ASSERT_EQ(indices[k], indices[k - 1] + 1) << i;
+    const uint64_t lastBefore = beforeRemoval.indices.at(address).back();
+    uint64_t receivedAfter = 0;
+    for (uint64_t index : indices) receivedAfter += index > lastBefore ? 1 : 0;
+    const BodyNodeResult* node = nullptr;
+    for (const BodyNodeResult& candidate : result.nodes) {
+      if (candidate.shortAddress == address) node = &candidate;
+    }
+    ASSERT_NE(node, nullptr) << i;
+    const uint64_t takenAfter = node->samplesExpected - (lastBefore + 1) - inFlight;
+    std::printf("node %zu: %llu of %llu samples taken after the removal\n", i,
+                static_cast<unsigned long long>(receivedAfter), static_cast<unsigned long long>(takenAfter));
+    EXPECT_GE(static_cast<double>(receivedAfter), 0.99 * static_cast<double>(takenAfter)) << i;
+  }
 }
 
 }  // namespace

@@ -44,6 +44,19 @@ void BsnStreamCoordinator::EnableSecurity(crypto::AesEngine& aAes, const uint8_t
   std::memcpy(mKey, aKey, sizeof(mKey));
 }
 
+void BsnStreamCoordinator::ChangeKey(const uint8_t aKey[crypto::kAesKeySize], TimeUs aPreviousGraceUs) {
+  if (HasKey(aKey)) return;
+  std::memcpy(mPreviousKey, mKey, sizeof(mPreviousKey));
+  std::memcpy(mKey, aKey, sizeof(mKey));
+  mPreviousKeyUntil = mScheduler.Now() + aPreviousGraceUs;
+  for (StreamState& state : mStreams) state.onCurrentKey = false;
+  ++mCounters.keyChanges;
+}
+
+bool BsnStreamCoordinator::HasKey(const uint8_t aKey[crypto::kAesKeySize]) const {
+  return std::memcmp(mKey, aKey, sizeof(mKey)) == 0;
+}
+
 Error BsnStreamCoordinator::SetStreamExtendedAddress(ShortAddress aAddress, ExtendedAddress aExtended) {
   const uint8_t stream = mPlan.StreamOf(aAddress);
   if (stream == kBsnNoOwner) return Error::kNotFound;
@@ -68,9 +81,18 @@ bool BsnStreamCoordinator::Unsecure(uint8_t aStream, MutableByteView aPsdu, Fram
     ++mCounters.replayed;
     return false;
   }
-  if (UnsecureFrame(*mAes, mKey, state.extended, aPsdu, aFrame) != Error::kNone) {
-    ++mCounters.securityFailures;
-    return false;
+  if (UnsecureFrame(*mAes, mKey, state.extended, aPsdu, aFrame) == Error::kNone) {
+    state.onCurrentKey = true;  // From now on only the current key, for this stream.
+  } else {
+    // A rotation's grace: a node that has not switched yet (UnsecureFrame
+    // left aPsdu as received). Never once the node used the new key, so a
+    // holder of the old key (the removed node) cannot speak for it.
+    const bool grace = !state.onCurrentKey && mPreviousKeyUntil != kTimeNever && mScheduler.Now() < mPreviousKeyUntil;
+    if (!grace || UnsecureFrame(*mAes, mPreviousKey, state.extended, aPsdu, aFrame) != Error::kNone) {
+      ++mCounters.securityFailures;
+      return false;
+    }
+    ++mCounters.previousKeyAccepted;
   }
   state.counterSeen = true;
   state.lastCounter = counter;

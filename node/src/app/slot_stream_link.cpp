@@ -15,22 +15,29 @@ void SlotStreamLink::StartStream(const mac::BsnDeviceConfig& aConfig, uint32_t a
   mDevice.reset();
   mDevice.emplace(mScheduler, mRadio, mSource);
   mDevice->Configure(aConfig);
-  if (mMacSecurity != nullptr) {
-    // The network key as the MAC holds it now (key id mode 1 lookup of the
-    // network's key source and index); the slot frames use it implicitly.
-    const mac::KeyDescriptor* key = mMacSecurity->Tables().LookupKey(
-        mac::MakeIndexLookup(mac::KeyIdMode::kIndex, mMacSecurity->GetDefaultKeySource(), mac::kNetworkKeyIndex));
-    if (key != nullptr) {
-      mac::BsnDeviceSecurity security;
-      security.aes = mAes;
-      std::memcpy(security.key, key->key, sizeof(security.key));
-      security.extendedAddress = mOwnAddress;
-      security.frameCounter = &mMacSecurity->FrameCounter();
-      mDevice->SetSecurity(security);
-    }
-  }
+  mKeyTaken = false;  // the fresh device holds no key yet
+  FollowNetworkKey();
   mSource.StartStream(aSamplePeriodUs, &mDevice->Counters().overflow);
   mStreaming = true;
+}
+
+void SlotStreamLink::FollowNetworkKey() {
+  if (mMacSecurity == nullptr || !mDevice) return;
+  // The network key as the MAC holds it now (key id mode 1 lookup of the
+  // network's key source and index); the slot frames use it implicitly.
+  const mac::KeyDescriptor* key = mMacSecurity->Tables().LookupKey(
+      mac::MakeIndexLookup(mac::KeyIdMode::kIndex, mMacSecurity->GetDefaultKeySource(), mac::kNetworkKeyIndex));
+  if (key == nullptr || (mKeyTaken && std::memcmp(mKey, key->key, sizeof(mKey)) == 0)) return;
+  std::memcpy(mKey, key->key, sizeof(mKey));
+  mKeyTaken = true;
+  mac::BsnDeviceSecurity security;
+  security.aes = mAes;
+  std::memcpy(security.key, key->key, sizeof(security.key));
+  security.extendedAddress = mOwnAddress;
+  // The MAC's counter goes on under the new key: a nonce never repeats
+  // under one key, and the coordinator's replay check needs no reset.
+  security.frameCounter = &mMacSecurity->FrameCounter();
+  mDevice->SetSecurity(security);
 }
 
 void SlotStreamLink::StopStream() {
@@ -43,7 +50,11 @@ void SlotStreamLink::HandleTrackedBeacon(const mac::TrackedBeacon& aBeacon) {
   if (mac::ParseBeaconTimestamp(aBeacon.payload, networkTime) == Error::kNone) {
     mDiscipline.AddSync(mLocalClock.LocalTimeAt(aBeacon.sfdTime), networkTime);
   }
-  if (mStreaming) mDevice->HandleBeacon(aBeacon);
+  if (!mStreaming) return;
+  // A rotation (JoinerSecurity's Switch-Key or self-switch) changed the
+  // MAC's key: this superframe's slot frames go under the new one.
+  FollowNetworkKey();
+  mDevice->HandleBeacon(aBeacon);
 }
 
 bool SlotStreamLink::HandleScheduleTxDone(Error aStatus, TimeUs aSfdTime) {

@@ -61,9 +61,11 @@ class CoordinatorBsnStreams final : public mac::MacScheduleClient,
   CoordinatorBsnStreams& operator=(const CoordinatorBsnStreams&) = delete;
 
   // A secured schedule (CoordinatorBsnConfig::schedule.secured) verifies
-  // the slot frames with the network key as aSecurity holds it when the
-  // schedule starts (CCM* ENC-MIC-32, key id mode 0; docs/streaming.md,
-  // "Security of slot frames"). Set before Start.
+  // the slot frames with the network key aSecurity holds (CCM* ENC-MIC-32,
+  // key id mode 0; docs/streaming.md, "Security of slot frames"), and
+  // follows a rotation of it: before each slot frame the schedule takes
+  // the MAC's current key, the previous one for a short grace
+  // (FollowNetworkKey). Set before Start.
   void SetSecurity(crypto::AesEngine& aAes, mac::MacSecurity& aSecurity) {
     mAes = &aAes;
     mMacSecurity = &aSecurity;
@@ -95,6 +97,13 @@ class CoordinatorBsnStreams final : public mac::MacScheduleClient,
   TimeUs LocalTimeAt(TimeUs aSchedulerTime) const override;
 
  private:
+  // The network key as the MAC holds it (key id mode 1 lookup of the
+  // network's key source and index); nullptr: unsecured schedule or no key.
+  const mac::KeyDescriptor* NetworkKey() const;
+  // The schedule verifies under the MAC's current network key (a rotation
+  // switched it: the old key for a grace, BsnStreamCoordinator::ChangeKey).
+  void FollowNetworkKey();
+
   Scheduler& mScheduler;
   Coordinator& mApp;
   CoordinatorBsnConfig mConfig;

@@ -259,9 +259,11 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
   void HandleNetworkKeyInstalled() override {
     if (mJoined) StartApp();
   }
-  // A sleepy node may miss the Switch-Key broadcast: it switches by itself.
+  // A sleepy node may miss the Switch-Key broadcast, and so may a node of
+  // a beacon-enabled PAN (a broadcast in a 15 ms CAP, not acknowledged):
+  // it switches by itself.
   void HandleNextKeyHeld() override {
-    if (!mConfig.rxOnWhenIdle) mKeySwitchTimer.StartIn(coordinator::kNextKeySelfSwitchDelayUs);
+    if (!mConfig.rxOnWhenIdle || mConfig.bsnSlots) mKeySwitchTimer.StartIn(coordinator::kNextKeySelfSwitchDelayUs);
   }
   // Joined without the network key for the key wait (its Update-Device or key lost): leave, join again.
   void HandleKeyWaitExpired() override { mJoinAgain = mJoined && mNlme.Leave(false) == Error::kNone; }

@@ -45,6 +45,8 @@ struct BsnCoordinatorCounters {
   // Secured schedule: frames dropped before the reorder pool (never acked).
   uint32_t securityFailures = 0;  // unsecured / wrong level or key id mode / MIC mismatch / no key or address
   uint32_t replayed = 0;          // frame counter not above the last one accepted from that node (7.5.8.2.3)
+  uint32_t previousKeyAccepted = 0;  // frames verified under the previous key during a rotation's grace period
+  uint32_t keyChanges = 0;           // ChangeKey calls that installed a new key
 };
 
 constexpr uint8_t kBsnReorderPool = 64;  // out-of-order batches held, all streams together
@@ -65,6 +67,16 @@ class BsnStreamCoordinator : public BeaconContent {
   // outlive the coordinator. The nonce needs the node's extended address:
   // SetStreamExtendedAddress after Admit (kNotFound: not admitted).
   void EnableSecurity(crypto::AesEngine& aAes, const uint8_t aKey[crypto::kAesKeySize]);
+  // The network key was rotated (docs/security.md "Key rotation"): slot
+  // frames verify under aKey from now on. The previous key is still
+  // accepted from a stream until that stream's first frame under aKey, and
+  // from none aPreviousGraceUs after this call (the nodes switch when they
+  // hear the Switch-Key, a sleepy one up to its self-switch delay later);
+  // a stream admitted after the change is held to aKey. A key equal to the
+  // current one changes nothing.
+  void ChangeKey(const uint8_t aKey[crypto::kAesKeySize], TimeUs aPreviousGraceUs);
+  // The current key equals aKey (no rotation to follow).
+  bool HasKey(const uint8_t aKey[crypto::kAesKeySize]) const;
   [[nodiscard]] Error SetStreamExtendedAddress(ShortAddress aAddress, ExtendedAddress aExtended);
 
   // Forwarded by the radio's owner; true when aFrame was a data frame for
@@ -87,6 +99,7 @@ class BsnStreamCoordinator : public BeaconContent {
     uint8_t nextSequence = 0;
     bool haveExtended = false;
     bool counterSeen = false;  // lastCounter is valid
+    bool onCurrentKey = true;  // a frame verified under mKey since the last ChangeKey (or admitted after it)
     ExtendedAddress extended = 0;
     uint32_t lastCounter = 0;  // highest frame counter accepted
   };
@@ -117,6 +130,10 @@ class BsnStreamCoordinator : public BeaconContent {
   BsnStreamObserver& mObserver;
   crypto::AesEngine* mAes = nullptr;
   uint8_t mKey[crypto::kAesKeySize] = {};
+  // The key before the last ChangeKey, accepted until mPreviousKeyUntil
+  // from streams that are not onCurrentKey yet.
+  uint8_t mPreviousKey[crypto::kAesKeySize] = {};
+  TimeUs mPreviousKeyUntil = kTimeNever;  // kTimeNever: no previous key
   BsnSchedulePlan mPlan;
   BsnSchedule mCurrent;
   TimeUs mCurrentBeaconShr = kTimeNever;

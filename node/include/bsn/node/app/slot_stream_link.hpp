@@ -37,8 +37,10 @@ class SlotStreamLink final : public mac::MacScheduleClient, public NetworkClock 
   void StartStream(const mac::BsnDeviceConfig& aConfig, uint32_t aSamplePeriodUs);
   // Secured slot frames (a schedule that announces them): CCM* ENC-MIC-32
   // under the network key the node's MAC holds in aSecurity (taken when a
-  // stream starts), nonces from aOwnAddress and the MAC's own outgoing
-  // frame counter, so CAP frames and slot frames never share a nonce.
+  // stream starts and again at every tracked beacon, so a key rotation
+  // reaches the slots from the next superframe on), nonces from
+  // aOwnAddress and the MAC's own outgoing frame counter, so CAP frames
+  // and slot frames never share a nonce.
   // Without it a secured schedule's slots stay silent.
   void SetMacSecurity(crypto::AesEngine& aAes, mac::MacSecurity& aSecurity, mac::ExtendedAddress aOwnAddress) {
     mAes = &aAes;
@@ -65,6 +67,10 @@ class SlotStreamLink final : public mac::MacScheduleClient, public NetworkClock 
   bool LocalTimeAt(uint64_t aNetworkTime, TimeUs& aLocalTime) const override;
 
  private:
+  // The stream device secures under the MAC's current network key (a
+  // rotation switched it since the last look: the new key from now on).
+  void FollowNetworkKey();
+
   Scheduler& mScheduler;
   phy::Radio& mRadio;
   const mac::NetworkTimeSource& mLocalClock;
@@ -74,6 +80,8 @@ class SlotStreamLink final : public mac::MacScheduleClient, public NetworkClock 
   crypto::AesEngine* mAes = nullptr;
   mac::MacSecurity* mMacSecurity = nullptr;
   mac::ExtendedAddress mOwnAddress = 0;
+  bool mKeyTaken = false;  // mKey is the key the stream device holds
+  uint8_t mKey[crypto::kAesKeySize] = {};
   mac::ClockDiscipline mDiscipline;
   bool mStreaming = false;
 };
