@@ -5,6 +5,7 @@
 // counted and dropped while the stream still arrives once and in order.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <map>
 
 #include "bsn_star.hpp"
@@ -165,6 +166,49 @@ TEST(BsnSecuredAir, NodeWithoutKeysStaysSilentOnASecuredSchedule) {
   EXPECT_EQ(star.nodes[1]->device.Counters().sent, 0u);
   EXPECT_TRUE(star.coordinator->Of(1).empty());
   ExpectContiguous(star.coordinator->Of(0), 10);
+}
+
+// A key rotation (docs/streaming.md "After a key rotation"): node 0 takes
+// the new key at once, node 1 never does. Node 1 is still heard under the
+// old key inside the grace; past it the old key is refused and wiped, while
+// node 0's stream goes on under the new key without a gap.
+TEST(BsnSecuredAir, RotationGraceEndsAndThePreviousKeyIsWiped) {
+  StreamStar star(2, 100, Secured());
+  ASSERT_EQ(star.Start(), Error::kNone);
+  constexpr TimeUs kRotationAt = kUsPerSecond;
+  constexpr TimeUs kGraceUs = 500000;
+  star.scheduler.RunUntil(kRotationAt);
+  const BsnStreamCoordinator& schedule = star.coordinator->schedule;
+  const size_t node1Before = star.coordinator->Of(1).size();
+  ASSERT_GT(node1Before, 10u);
+  EXPECT_FALSE(schedule.HoldsPreviousKey());
+
+  uint8_t next[crypto::kAesKeySize];
+  for (size_t i = 0; i < sizeof(next); ++i) next[i] = static_cast<uint8_t>(kStreamKey[i] ^ 0x5a);
+  star.coordinator->schedule.ChangeKey(next, kGraceUs);
+  BsnDeviceSecurity switched;
+  switched.aes = &star.nodes[0]->aes;
+  std::memcpy(switched.key, next, sizeof(next));
+  switched.extendedAddress = StreamNodeExtended(0);
+  switched.frameCounter = &star.nodes[0]->frameCounter;
+  star.nodes[0]->device.SetSecurity(switched);
+
+  star.scheduler.RunUntil(kRotationAt + kGraceUs - 100000);
+  EXPECT_EQ(schedule.Counters().keyChanges, 1u);
+  EXPECT_GT(schedule.Counters().previousKeyAccepted, 0u);  // node 1, inside the grace
+  EXPECT_GT(star.coordinator->Of(1).size(), node1Before);
+  EXPECT_TRUE(schedule.HoldsPreviousKey());
+  const uint32_t failuresInGrace = schedule.Counters().securityFailures;
+
+  star.scheduler.RunUntil(kRotationAt + kGraceUs + 300000);
+  EXPECT_FALSE(schedule.HoldsPreviousKey());
+  EXPECT_GT(schedule.Counters().securityFailures, failuresInGrace);  // node 1 refused now
+  const size_t node1AfterGrace = star.coordinator->Of(1).size();
+  star.scheduler.RunUntil(kRotationAt + kGraceUs + 1300000);
+  EXPECT_EQ(star.coordinator->Of(1).size(), node1AfterGrace);  // nothing more under the old key
+  // Node 0: every batch once and in order, 40 of them (one a 61.44 ms BI at
+  // BO 2) reaching 2.4 s, past the rotation and the grace.
+  ExpectContiguous(star.coordinator->Of(0), 40);
 }
 
 }  // namespace

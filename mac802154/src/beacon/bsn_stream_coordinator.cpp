@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "bsn/crypto/constant_time.hpp"
 #include "bsn/mac/frame.hpp"
 #include "bsn/mac/security/frame_ccm.hpp"
 #include "bsn/mac/security/frame_counter.hpp"
@@ -53,6 +54,14 @@ void BsnStreamCoordinator::ChangeKey(const uint8_t aKey[crypto::kAesKeySize], Ti
   ++mCounters.keyChanges;
 }
 
+// Past the grace the previous key is of no use to anyone but the removed
+// node that also holds it: it does not stay in RAM.
+void BsnStreamCoordinator::ForgetExpiredPreviousKey() {
+  if (mPreviousKeyUntil == kTimeNever || mScheduler.Now() < mPreviousKeyUntil) return;
+  crypto::SecureZero(mPreviousKey, sizeof(mPreviousKey));
+  mPreviousKeyUntil = kTimeNever;
+}
+
 bool BsnStreamCoordinator::HasKey(const uint8_t aKey[crypto::kAesKeySize]) const {
   return std::memcmp(mKey, aKey, sizeof(mKey)) == 0;
 }
@@ -67,6 +76,7 @@ Error BsnStreamCoordinator::SetStreamExtendedAddress(ShortAddress aAddress, Exte
 
 bool BsnStreamCoordinator::Unsecure(uint8_t aStream, MutableByteView aPsdu, Frame& aFrame) {
   StreamState& state = mStreams[aStream];
+  ForgetExpiredPreviousKey();
   // Only what the schedule announces: ENC-MIC-32 under the implicit key.
   if (!aFrame.securityEnabled || aFrame.security.level != SecurityLevel::kEncMic32 ||
       aFrame.security.keyIdMode != KeyIdMode::kImplicit || mAes == nullptr || !state.haveExtended) {

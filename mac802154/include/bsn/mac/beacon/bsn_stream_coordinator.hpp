@@ -77,6 +77,9 @@ class BsnStreamCoordinator : public BeaconContent {
   void ChangeKey(const uint8_t aKey[crypto::kAesKeySize], TimeUs aPreviousGraceUs);
   // The current key equals aKey (no rotation to follow).
   bool HasKey(const uint8_t aKey[crypto::kAesKeySize]) const;
+  // A rotation's previous key is still held (its grace has not passed, or no
+  // slot frame has been verified since: it is wiped at the first one after).
+  bool HoldsPreviousKey() const { return mPreviousKeyUntil != kTimeNever; }
   [[nodiscard]] Error SetStreamExtendedAddress(ShortAddress aAddress, ExtendedAddress aExtended);
 
   // Forwarded by the radio's owner; true when aFrame was a data frame for
@@ -124,6 +127,7 @@ class BsnStreamCoordinator : public BeaconContent {
   void FlushStale(TimeUs aNow);
   void AssignRetransmissions(BsnSchedule& aNext);
   uint8_t SlotAt(TimeUs aShrStart) const;
+  void ForgetExpiredPreviousKey();
 
   Scheduler& mScheduler;
   PanId mPanId;
