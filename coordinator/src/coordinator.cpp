@@ -195,13 +195,14 @@ void Coordinator::StartKeyRotation() {
   if (mSecurity == nullptr || !mFormed || mSecurity->BeginKeyRotation() != Error::kNone) return;
   mRotationCursor = 0;
   mRotationRound = 0;
+  mSwitchAttempts = 0;
   mRotationTimer.StartIn(kKeyRotationSendInterval);
 }
 
 void Coordinator::HandleRotationTimer() {
   if (mSecurity == nullptr || !mSecurity->IsRotating()) return;
   const size_t rows = static_cast<size_t>(mNodes.end() - mNodes.begin());
-  while (mRotationCursor < rows) {
+  while (mRotationRound < kKeyRotationRounds && mRotationCursor < rows) {
     const NodeRecord& record = mNodes.begin()[mRotationCursor++];
     // The removed node's row may linger until its leave is confirmed; it is
     // no longer commissioned.
@@ -211,11 +212,14 @@ void Coordinator::HandleRotationTimer() {
     return;
   }
   mRotationCursor = 0;
-  if (++mRotationRound < kKeyRotationRounds) {
+  if (mRotationRound < kKeyRotationRounds && ++mRotationRound < kKeyRotationRounds) {
     mRotationTimer.StartIn(kKeyRotationSendInterval);
     return;
   }
-  IgnoreError(mSecurity->SwitchKey(mNwk));  // Counted there (keySwitches).
+  const bool lastAttempt = ++mSwitchAttempts >= kSwitchKeyAttempts;
+  if (mSecurity->SwitchKey(mNwk, lastAttempt) == Error::kNoBufs && !lastAttempt) {
+    mRotationTimer.StartIn(kKeyRotationSendInterval);  // The queued Transport-Keys still drain.
+  }
 }
 
 void Coordinator::RememberCapability(uint64_t aIeee, uint8_t aCapability) {

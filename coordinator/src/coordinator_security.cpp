@@ -327,7 +327,7 @@ Error CoordinatorSecurity::SendNextKey(uint64_t aIeee, uint16_t aShortAddress, n
   return error;
 }
 
-Error CoordinatorSecurity::SwitchKey(nwk::NldeDataSink& aNwk) {
+Error CoordinatorSecurity::SwitchKey(nwk::NldeDataSink& aNwk, bool aSwitchIfQueueFull) {
   if (!mRotating) return Error::kInvalidState;
   const uint8_t next = static_cast<uint8_t>(mKeySequence + 1);
   uint8_t nsdu[kSwitchKeyFrameLength] = {};
@@ -335,6 +335,7 @@ Error CoordinatorSecurity::SwitchKey(nwk::NldeDataSink& aNwk) {
   BSN_RETURN_IF_ERROR(WriteSwitchKeyFrame(next, mApsCounter++, writer));
   // The MAC secures the broadcast as it queues it: under the old key.
   const Error sent = aNwk.SendNwkData(0xffff, writer.Written(), 1);
+  if (sent == Error::kNoBufs && !aSwitchIfQueueFull) return sent;
   // Switched even if the broadcast was refused: the removed device's key
   // must stop working now; a node that missed the switch rejoins.
   BSN_RETURN_IF_ERROR(mac::InstallNetworkKey(mSecurity, mNextKey));

@@ -219,9 +219,16 @@ TEST(BodyBsnTest, KeyRotationReachesTheScheduleAndLocksOutTheRemovedNode) {
   // short address and nonce (its EUI-64), a frame counter far above any
   // the victim used, under the old key. It has left and looks for no
   // network (its radio may still be busy or elsewhere): sent at the next
-  // free moment, on the network's channel.
+  // free moment, on the network's channel, in the inactive part of a
+  // superframe: one colliding with a slot frame would test nothing.
   crypto::SoftwareAesEngine aes;
   auto forge = [&](uint8_t aSequence) {
+    const mac::SuperframeSync& sync = victim.Mac().TrackedSync();
+    ASSERT_TRUE(sync.valid);
+    const TimeUs interval = sync.timing.BeaconIntervalUs();
+    TimeUs quiet = sync.SuperframeStartAt(network.Now()) + (sync.timing.SuperframeDurationUs() + interval) / 2;
+    while (quiet < network.Now()) quiet += interval;
+    network.RunUntil(quiet);
     mac::Frame frame;
     frame.type = static_cast<uint8_t>(mac::FrameType::kData);
     frame.sequence = aSequence;
@@ -249,7 +256,8 @@ TEST(BodyBsnTest, KeyRotationReachesTheScheduleAndLocksOutTheRemovedNode) {
   };
 
   // The rotation: two rounds of Transport-Key, the Switch-Key, and each
-  // node's switch (by the broadcast, or by itself 1 s after its key).
+  // node's switch (by the broadcast, or by itself 1 s after its key; that
+  // the broadcast does it is checked below).
   auto allSwitched = [&] {
     for (size_t i = 0; i < 6; ++i) {
       if (network.Node(i).Security().Counters().keySwitches == 0) return false;
@@ -258,6 +266,13 @@ TEST(BodyBsnTest, KeyRotationReachesTheScheduleAndLocksOutTheRemovedNode) {
   };
   while (!allSwitched() && network.Now() < kRemoveAt + 2000000) network.RunUntil(network.Now() + 10000);
   ASSERT_TRUE(allSwitched());
+  // Switched by the Switch-Key broadcast, not by the fallback: sooner than
+  // any self-switch (its next key arrived after the removal, its timer runs
+  // 1 s from then), and no node refused the command. Before, the MAC queue
+  // still full of Transport-Keys refused the broadcast (kNoBufs) and every
+  // node self-switched at +1.34 s.
+  EXPECT_LT(network.Now(), kRemoveAt + static_cast<TimeUs>(coordinator::kNextKeySelfSwitchDelayUs));
+  for (size_t i = 0; i < 6; ++i) EXPECT_EQ(network.Node(i).Security().Counters().switchesRefused, 0u) << i;
   for (size_t i = 0; i < 6; ++i) EXPECT_NE(CurrentNetworkKey(network.Node(i)), oldKey) << i;
   EXPECT_EQ(CurrentNetworkKey(removed), oldKey);  // it never got the new one
   std::printf("every node switched %.2f s after the removal\n", (network.Now() - kRemoveAt) / 1e6);

@@ -53,6 +53,12 @@ constexpr size_t kRejoinHintSlots = 8;
 // copy rejoins by its install code.
 constexpr TimeUs kKeyRotationSendInterval = Milliseconds(10);
 constexpr uint8_t kKeyRotationRounds = 2;
+// In a beacon-enabled PAN the Transport-Keys drain only in the CAP (15 ms of
+// each 61 ms beacon interval at BO 2, SO 0), so the MAC queue is still full
+// of them when the Switch-Key is due: the switch waits, one try every
+// kKeyRotationSendInterval, until the MAC takes the broadcast, and after
+// kSwitchKeyAttempts tries (0.5 s) switches without it (nodes self-switch).
+constexpr uint8_t kSwitchKeyAttempts = 50;
 
 class CoordinatorBsnStreams;
 
@@ -204,6 +210,7 @@ class Coordinator final : public nwk::NlmeObserver,
   Timer mRotationTimer;
   size_t mRotationCursor = 0;  // Next node table row to send the next key to.
   uint8_t mRotationRound = 0;
+  uint8_t mSwitchAttempts = 0;  // Switch-Key broadcasts the MAC refused for a full queue.
   struct RejoinHint {
     uint16_t address = 0xffff;
     TimeUs at = 0;

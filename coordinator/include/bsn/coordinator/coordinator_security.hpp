@@ -157,7 +157,9 @@ class CoordinatorSecurity final : public nwk::NldeObserver {
   [[nodiscard]] Error SendNextKey(uint64_t aIeee, uint16_t aShortAddress, nwk::NldeDataSink& aNwk);
   // Broadcasts Switch-Key (radius 1, under the current key), then makes
   // the next key current here; key transports to joiners carry it from now.
-  [[nodiscard]] Error SwitchKey(nwk::NldeDataSink& aNwk);
+  // With aSwitchIfQueueFull false, a broadcast the MAC refuses for want of
+  // buffers (kNoBufs) switches nothing, so the caller can try again later.
+  [[nodiscard]] Error SwitchKey(nwk::NldeDataSink& aNwk, bool aSwitchIfQueueFull = true);
   // The current network key's sequence number (0 at formation).
   uint8_t KeySequenceNumber() const { return mKeySequence; }
 
