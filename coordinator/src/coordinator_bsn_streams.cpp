@@ -83,9 +83,10 @@ void CoordinatorBsnStreams::FollowNetworkKey() {
   // switch. A node that misses the Switch-Key switches by itself
   // kNextKeySelfSwitchDelayUs after its Transport-Key arrived, and that
   // may still sit in our MAC queue at the switch (a 15 ms CAP per beacon
-  // interval drains it: up to about as long again; 120 ms measured in
-  // BodyBsnTest): twice the delay, plus two beacon intervals to the node's
-  // next slot (one beacon may be missed).
+  // interval drains it; the switch waits up to 0.5 s for room in the queue,
+  // Coordinator::HandleRotationTimer, but may then go without the queue
+  // drained): twice the delay, plus two beacon intervals to the node's next
+  // slot (one beacon may be missed).
   const TimeUs grace =
       2 * static_cast<TimeUs>(kNextKeySelfSwitchDelayUs) + 2 * mSchedule->Plan().Timing().BeaconIntervalUs();
   mSchedule->ChangeKey(key->key, grace);
