@@ -13,11 +13,16 @@ uint8_t CalculateLinkCost(uint8_t aLqi) {
   return static_cast<uint8_t>(cost > 7 ? 7 : (cost < 1 ? 1 : cost));
 }
 
-Neighbor* NeighborTable::FindByShort(uint16_t aShortAddress) {
+const Neighbor* NeighborTable::FindByShort(uint16_t aShortAddress) const {
   for (size_t i = 0; i < mCount; ++i) {
     if (mEntries[i].shortAddress == aShortAddress) return &mEntries[i];
   }
   return nullptr;
+}
+
+Neighbor* NeighborTable::FindByShort(uint16_t aShortAddress) {
+  // One search for both: the entry is ours to change when the table is.
+  return const_cast<Neighbor*>(static_cast<const NeighborTable&>(*this).FindByShort(aShortAddress));
 }
 
 Neighbor* NeighborTable::FindByExtended(uint64_t aExtendedAddress) {

@@ -77,6 +77,35 @@ TEST(NeighborTable, FullTableReplacesStalestButKeepsParentAndChildren) {
   EXPECT_EQ(table.Remove(0x7777), Error::kNotFound);
 }
 
+// What a read-only caller (a router's indirect-transmission policy) sees:
+// the entry of that short address, none for an unknown one, none once removed.
+TEST(NeighborTable, ConstFindByShortHitsMissesAndForgetsARemovedEntry) {
+  NeighborTable table;
+  Neighbor* e = nullptr;
+  ASSERT_EQ(table.Update(Candidate(1, 0x0000, 0, 200), e), Error::kNone);
+  Neighbor child = Candidate(2, 0x0001, 1, 250);
+  child.relationship = Relationship::kChild;
+  child.rxOnWhenIdle = false;
+  ASSERT_EQ(table.Update(child, e), Error::kNone);
+  ASSERT_EQ(table.Update(Candidate(3, 0x0016, 1, 255), e), Error::kNone);
+  const NeighborTable& reader = table;
+
+  const Neighbor* hit = reader.FindByShort(0x0001);
+  ASSERT_NE(hit, nullptr);
+  EXPECT_EQ(hit->extendedAddress, 2u);
+  EXPECT_EQ(hit->relationship, Relationship::kChild);
+  EXPECT_FALSE(hit->rxOnWhenIdle);
+  EXPECT_EQ(hit, table.FindByShort(0x0001));  // the same entry the writers change
+  EXPECT_EQ(reader.FindByShort(0x0016)->extendedAddress, 3u);
+  EXPECT_EQ(reader.FindByShort(0x1234), nullptr);
+  EXPECT_EQ(reader.FindByShort(0xffff), nullptr);  // no entry is "unassigned"
+
+  ASSERT_EQ(table.Remove(0x0001), Error::kNone);
+  EXPECT_EQ(reader.FindByShort(0x0001), nullptr);
+  EXPECT_EQ(reader.FindByShort(0x0016)->extendedAddress, 3u);  // the entry moved into its slot is still found
+  EXPECT_EQ(reader.FindByShort(0x0000)->extendedAddress, 1u);
+}
+
 TEST(BroadcastTable, EachBroadcastOnceUntilItExpires) {
   BroadcastTable btt;
   EXPECT_EQ(btt.Record(0x0001, 7, 0), Error::kNone);

@@ -60,6 +60,8 @@ class NeighborTable {
   // every entry is a parent or child.
   [[nodiscard]] Error Update(const Neighbor& aNeighbor, Neighbor*& aEntry);
   Neighbor* FindByShort(uint16_t aShortAddress);
+  // For readers that only look (a MAC/NWK policy asking about a child).
+  const Neighbor* FindByShort(uint16_t aShortAddress) const;
   Neighbor* FindByExtended(uint64_t aExtendedAddress);
   const Neighbor* Parent() const;
   [[nodiscard]] Error Remove(uint16_t aShortAddress);

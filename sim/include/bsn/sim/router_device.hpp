@@ -144,13 +144,10 @@ class RouterDevice final : public nwk::NlmeObserver,
     if (!IsReady()) return false;
     return mConfig.security == NodeSecurityMode::kNone || mChildren.PrepareChild(aDevice) == Error::kNone;
   }
+  // Frames for a sleepy child wait for its poll (indirect); anyone else is sent to directly.
   bool IsRxOffWhenIdle(uint16_t aShortAddress) override {
-    const nwk::NeighborTable& neighbors = mNlme.Neighbors();
-    for (size_t i = 0; i < neighbors.Count(); ++i) {
-      const nwk::Neighbor& n = neighbors.At(i);
-      if (n.shortAddress == aShortAddress && n.relationship == nwk::Relationship::kChild) return !n.rxOnWhenIdle;
-    }
-    return false;
+    const nwk::Neighbor* child = mNlme.Neighbors().FindByShort(aShortAddress);
+    return child != nullptr && child->relationship == nwk::Relationship::kChild && !child->rxOnWhenIdle;
   }
   void HandleAssociationResponseSent(uint64_t aDevice, bool aDelivered) override {
     if (mConfig.security != NodeSecurityMode::kNone) mChildren.HandleAssociationResponseSent(aDevice, aDelivered);
