@@ -111,6 +111,7 @@ class FormedChannelAirtime final : public phy::MediumObserver {
   void HandleTxStart(const phy::TxTrace& aTx) override {
     if (mChannel != 0) mMeter.HandleTxStart(aTx);
   }
+  bool ObservesRxOutcomes() const override { return false; }
   TimeUs Airtime() const { return mMeter.Airtime(); }
   uint64_t Frames() const { return mMeter.Frames(); }
 

@@ -85,7 +85,12 @@ std::string FormatSummaryJson(const RunSummary& aSummary) {
       << ",\"latency_p99_ms\":" << JsonNumber(n.latencyP99Ms)
       << ",\"channel_utilisation\":" << JsonNumber(n.channelUtilisation) << ",\"air_frames\":" << n.airFrames
       << ",\"sim_seconds\":" << JsonNumber(n.simSeconds) << ",\"wall_seconds\":" << JsonNumber(n.wallSeconds)
-      << ",\"trace_hash\":\"" << std::hex << n.traceHash << std::dec << "\"";
+      << ",\"trace_hash\":";
+  if (n.hasTraceHash) {
+    out << "\"" << std::hex << n.traceHash << std::dec << "\"";
+  } else {
+    out << "null";
+  }
   if (!n.security.empty()) {
     out << ",\"security\":" << JsonString(n.security) << ",\"security_rejected\":" << n.securityRejected
         << ",\"mic_failures\":" << n.micFailures

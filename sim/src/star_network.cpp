@@ -226,7 +226,7 @@ RunSummary RunStar(const Scenario& aScenario, const RunOptions& aOptions) {
   medium.SetPropagationModel(CreateChannelModel(aScenario.channel, aScenario.seed));
   phy::TraceHasher hasher;
   AirtimeMeter airtime;
-  medium.AddObserver(&hasher);
+  if (aOptions.traceHash) medium.AddObserver(&hasher);
   medium.AddObserver(&airtime);
   std::unique_ptr<phy::PcapSniffer> sniffer;
   if (!aOptions.pcapPath.empty()) {
@@ -346,7 +346,8 @@ RunSummary RunStar(const Scenario& aScenario, const RunOptions& aOptions) {
   network.simSeconds = aScenario.duration;
   network.channelUtilisation = static_cast<double>(airtime.Airtime()) / static_cast<double>(end);
   network.airFrames = airtime.Frames();
-  network.traceHash = hasher.Hash();
+  network.hasTraceHash = aOptions.traceHash;
+  network.traceHash = aOptions.traceHash ? hasher.Hash() : 0;
   network.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   medium.RemoveObserver(&hasher);
   medium.RemoveObserver(&airtime);

@@ -561,11 +561,26 @@ TEST_F(MediumTest, WifiDutyCycleIsHonoured) {
 
 // A busy little network: four radios at mid range with shadowing,
 // transmitting at random times so frames collide and bit errors occur.
-uint64_t RunScenario(uint64_t aSeed, uint64_t* aCorrupt = nullptr) {
+// An observer of frame starts only (as the airtime meter and the pcap
+// sniffer are): it must never be handed an rx outcome.
+class TxStartCounter final : public MediumObserver {
+ public:
+  void HandleTxStart(const TxTrace& aTx) override { starts += aTx.isFrame ? 1 : 0; }
+  void HandleRxOutcome(const RxTrace&) override { ++outcomes; }
+  bool ObservesRxOutcomes() const override { return false; }
+  uint64_t starts = 0;
+  uint64_t outcomes = 0;
+};
+
+// aCounters: the Medium's counters at the end. aHash false: no TraceHasher,
+// a TxStartCounter instead, so no observer wants rx outcomes.
+uint64_t RunScenario(uint64_t aSeed, uint64_t* aCorrupt = nullptr, bool aHash = true,
+                     MediumCounters* aCounters = nullptr, TxStartCounter* aTxOnly = nullptr) {
   VirtualScheduler scheduler(aSeed);
   Medium medium(scheduler, aSeed);
   TraceHasher hasher;
-  medium.AddObserver(&hasher);
+  if (aHash) medium.AddObserver(&hasher);
+  if (aTxOnly != nullptr) medium.AddObserver(aTxOnly);
   std::vector<std::unique_ptr<SimRadio>> radios;
   const Position positions[] = {{0, 0, 0}, {60, 0, 0}, {0, 70, 0}, {45, 45, 10}};
   for (const Position& position : positions) {
@@ -581,6 +596,7 @@ uint64_t RunScenario(uint64_t aSeed, uint64_t* aCorrupt = nullptr) {
   }
   scheduler.RunAll();
   if (aCorrupt != nullptr) *aCorrupt = medium.Counters().deliveredCorrupt;
+  if (aCounters != nullptr) *aCounters = medium.Counters();
   return hasher.Hash();
 }
 
@@ -590,6 +606,29 @@ TEST(MediumDeterminismTest, SameSeedSameTraceDifferentSeedDifferentTrace) {
   EXPECT_GT(corrupt, 0u);  // the scenario exercises bit errors, so the seed matters
   EXPECT_EQ(first, RunScenario(1));
   EXPECT_NE(first, RunScenario(2));
+}
+
+// Without an observer of rx outcomes the Medium builds no traces (the star
+// bench runs so); every outcome is still counted, and the run is the same.
+TEST(MediumDeterminismTest, RunWithoutRxTracesCountsTheSameOutcomes) {
+  MediumCounters traced;
+  MediumCounters untraced;
+  TxStartCounter txOnly;
+  (void)RunScenario(1, nullptr, true, &traced);
+  (void)RunScenario(1, nullptr, false, &untraced, &txOnly);
+  EXPECT_EQ(untraced.framesSent, traced.framesSent);
+  EXPECT_EQ(untraced.delivered, traced.delivered);
+  EXPECT_EQ(untraced.deliveredCorrupt, traced.deliveredCorrupt);
+  EXPECT_EQ(untraced.bitErrors, traced.bitErrors);
+  uint64_t missed = 0;
+  for (size_t i = 0; i < 8; ++i) {
+    EXPECT_EQ(untraced.missed[i], traced.missed[i]) << RxOutcomeToString(static_cast<RxOutcome>(i));
+    missed += untraced.missed[i];
+  }
+  EXPECT_GT(missed, 0u);  // the scenario has receptions that never lock
+  EXPECT_GT(untraced.deliveredCorrupt, 0u);
+  EXPECT_EQ(txOnly.starts, untraced.framesSent);
+  EXPECT_EQ(txOnly.outcomes, 0u);
 }
 
 }  // namespace

@@ -29,7 +29,7 @@ with tempfile.TemporaryDirectory() as tmp:
     bad = run("sim", path)
     check(bad.returncode == 2 and f"{path}:3" in bad.stderr and "coordinator.chanel" in bad.stderr, bad.stderr)
 
-    good = run("sim", "star", "--seconds", "2", "--set", "nodes=3", "--json", "--pcap", os.path.join(tmp, "a.pcap"))
+    good = run("sim", "star", "--seconds", "2", "--set", "nodes=3", "--json", "--trace-hash", "--pcap", os.path.join(tmp, "a.pcap"))
     check(good.returncode == 0, good.stderr)
     summary = json.loads(good.stdout)
     check(len(summary["nodes"]) == 3, summary)
@@ -54,8 +54,13 @@ with tempfile.TemporaryDirectory() as tmp:
         check(all(r[5] in ("1", "True") and r[6] == "0x05" and r[7] == "0x01" for r in data), rows[:5])
         check(sorted({r[3] for r in data}) == ["0x0001", "0x0002", "0x0003"], rows[:5])
         check(0.95 * len(data) <= len(acks) <= len(data) and all(r[4] == "5" for r in acks), (len(acks), len(data)))
-    again = json.loads(run("sim", "star", "--seconds", "2", "--set", "nodes=3", "--json").stdout)
+    again = json.loads(run("sim", "star", "--seconds", "2", "--set", "nodes=3", "--json", "--trace-hash").stdout)
     check(again["network"]["trace_hash"] == summary["network"]["trace_hash"], "same seed, different trace")
+    check(len(summary["network"]["trace_hash"]) >= 8, summary["network"])
+    # Without --trace-hash the run is the same; the hash is just not computed.
+    plain = json.loads(run("sim", "star", "--seconds", "2", "--set", "nodes=3", "--json").stdout)
+    check(plain["network"]["trace_hash"] is None, plain["network"])
+    check(plain["nodes"] == summary["nodes"], "the trace hash changed the run")
 
 points = json.loads(run("rangetest", "--json", "--frames", "200", "--distance", "10:100:45").stdout)
 check([p["distance_m"] for p in points] == [10, 55, 100], points)

@@ -58,10 +58,14 @@ TEST(StarNetworkTest, SameSeedSameRunDifferentSeedDifferentRun) {
   const std::string pathB = testing::TempDir() + "star_b.pcap";
   RunOptions options;
   options.pcapPath = pathA;
+  options.traceHash = true;
   const RunSummary a = RunStar(LoadScenario("star", {"duration=2", "seed=7"}), options);
   options.pcapPath = pathB;
   const RunSummary b = RunStar(LoadScenario("star", {"duration=2", "seed=7"}), options);
-  const RunSummary c = RunStar(LoadScenario("star", {"duration=2", "seed=8"}));
+  RunOptions hashOnly;
+  hashOnly.traceHash = true;
+  const RunSummary c = RunStar(LoadScenario("star", {"duration=2", "seed=8"}), hashOnly);
+  ASSERT_TRUE(a.network.hasTraceHash);
   EXPECT_EQ(a.network.traceHash, b.network.traceHash);
   EXPECT_NE(a.network.traceHash, c.network.traceHash);
   const std::string bytesA = ReadFile(pathA);

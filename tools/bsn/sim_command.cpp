@@ -31,6 +31,7 @@ struct SimOptions {
   std::string pcap;
   bool json = false;
   bool list = false;
+  bool traceHash = false;
   SimServeOptions serve;  // simrt: --realtime/--serve/--pty (sim_serve.cpp)
 };
 
@@ -94,6 +95,10 @@ void Run(const SimOptions& aOptions) {
     throw CommandError{2, error.what()};
   }
   if (scenario.kind == "body") {
+    if (aOptions.traceHash) {
+      throw CommandError{2, "--trace-hash is computed by the star/range scenarios; a body run's check of "
+                            "\"same seed, same run\" is its byte-identical --record"};
+    }
     RunBody(scenario, aOptions);
     return;
   }
@@ -107,6 +112,7 @@ void Run(const SimOptions& aOptions) {
   }
   sim::RunOptions options;
   options.pcapPath = aOptions.pcap;
+  options.traceHash = aOptions.traceHash;
   if (!aOptions.json && isatty(STDERR_FILENO)) options.progress = PrintProgress;
   sim::RunSummary summary;
   try {
@@ -138,6 +144,8 @@ void RegisterSimCommand(CLI::App& aApp) {
   command->add_option("--record", options->record, "Write a .bsnrec of the coordinator's host link");
   command->add_option("--pcap", options->pcap, "Write every frame on the air to a pcap file");
   command->add_flag("--json", options->json, "Print the summary as one JSON object");
+  command->add_flag("--trace-hash", options->traceHash,
+                    "Star/range: hash every frame start and reception outcome into network.trace_hash");
   AddSimServeOptions(*command, options->serve);  // simrt
   command->callback([options] { Run(*options); });
 }

@@ -64,8 +64,9 @@ struct Medium::Reception {
   double interferenceMw = 0.0;  // every other signal on the air at this receiver
   double rxPowerDbm = 0.0;
   double shrSinrDb = 0.0;
-  double minSinrDb = 0.0;
-  double minSinr = 0.0;  // linear, the ratio minSinrDb was computed from
+  // Lowest chunk SINR so far, linear: RxTrace::minSinrDb is its dB value,
+  // converted only for a trace (dB is monotonic in the ratio).
+  double minSinr = 0.0;
   TimeUs chunkStart = 0;
   TimeUs psduStart = 0;
   TimeUs sfdTime = 0;
@@ -250,11 +251,13 @@ double Medium::LossDbSlow(uint32_t aTx, uint32_t aRx, uint8_t aChannel) const {
 void Medium::AddObserver(MediumObserver* aObserver) {
   if (aObserver != nullptr && std::find(mObservers.begin(), mObservers.end(), aObserver) == mObservers.end()) {
     mObservers.push_back(aObserver);
+    if (aObserver->ObservesRxOutcomes()) mRxObservers.push_back(aObserver);
   }
 }
 
 void Medium::RemoveObserver(MediumObserver* aObserver) {
   mObservers.erase(std::remove(mObservers.begin(), mObservers.end(), aObserver), mObservers.end());
+  mRxObservers.erase(std::remove(mRxObservers.begin(), mRxObservers.end(), aObserver), mRxObservers.end());
 }
 
 uint32_t Medium::RegisterNode(SimRadio* aRadio, const Position& aPosition) {
@@ -392,11 +395,7 @@ void Medium::ApplyBitErrors(Reception& aRx, TimeUs aFrom, TimeUs aTo, double aSi
   const int32_t first = FirstBitAtOrAfter(aFrom, aRx.psduStart, aRx.bits);
   const int32_t last = FirstBitAtOrAfter(aTo, aRx.psduStart, aRx.bits);
   if (last <= first) return;
-  // dB is monotonic in the ratio: only a new minimum needs the logarithm.
-  if (aSinr < aRx.minSinr) {
-    aRx.minSinr = aSinr;
-    aRx.minSinrDb = std::min(aRx.minSinrDb, mMemo->ratioToDb(aSinr));
-  }
+  if (aSinr < aRx.minSinr) aRx.minSinr = aSinr;
   // One error is enough: CRC-16 detects every single-bit error, so the
   // frame is lost whatever its later bits; they are not drawn (a receiver
   // locked under a strong interferer would otherwise draw dozens).
@@ -429,15 +428,38 @@ void Medium::FillTrace(const Signal& aSignal, TxTrace& aTrace) const {
   aTrace.length = aSignal.length;
 }
 
-void Medium::EmitRx(const RxTrace& aTrace) {
-  if (aTrace.outcome == RxOutcome::kDelivered) {
+void Medium::CountRx(RxOutcome aOutcome, uint16_t aBitErrors) {
+  if (aOutcome == RxOutcome::kDelivered) {
     ++mCounters.delivered;
-    if (aTrace.bitErrors > 0) ++mCounters.deliveredCorrupt;
-    mCounters.bitErrors += aTrace.bitErrors;
+    if (aBitErrors > 0) ++mCounters.deliveredCorrupt;
+    mCounters.bitErrors += aBitErrors;
   } else {
-    ++mCounters.missed[static_cast<size_t>(aTrace.outcome)];
+    ++mCounters.missed[static_cast<size_t>(aOutcome)];
   }
-  for (MediumObserver* observer : mObservers) observer->HandleRxOutcome(aTrace);
+}
+
+void Medium::EmitRx(const RxTrace& aTrace) {
+  for (MediumObserver* observer : mRxObservers) observer->HandleRxOutcome(aTrace);
+}
+
+void Medium::EmitEndOfReception(const Reception& aRx, uint32_t aNode, RxOutcome aOutcome, TimeUs aNow) {
+  CountRx(aOutcome, aRx.bitErrors);
+  if (!TracesRx()) return;
+  RxTrace trace{};
+  trace.signalId = aRx.signalId;
+  trace.txNode = aRx.txNode;
+  trace.rxNode = aNode;
+  trace.outcome = aOutcome;
+  trace.time = aNow;
+  trace.rxPowerDbm = aRx.rxPowerDbm;
+  trace.sinrDb = aRx.shrSinrDb;
+  trace.minSinrDb = mMemo->ratioToDb(aRx.minSinr);
+  trace.bitErrors = aRx.bitErrors;
+  if (aOutcome == RxOutcome::kDelivered) {  // what the radio reports
+    trace.rssiDbm = aRx.rssiDbm;
+    trace.lqi = aRx.lqi;
+  }
+  EmitRx(trace);
 }
 
 Medium::Signal* Medium::FindSignal(uint32_t aSignalId) {
@@ -492,12 +514,10 @@ void Medium::TryLock(uint32_t aNode, const Signal& aSignal) {
   const double interferenceMw = slot.othersMw;
   const double noiseMw = radio.NoiseFloorMw();
   const double sinr = signalMw / (noiseMw + interferenceMw);
-  const double sinrDb = mMemo->ratioToDb(sinr);
-
-  const double rxPowerDbm = mMemo->mwToDbm(signalMw);
 
   // Decision order: what the radio is doing first, then whether the SHR is
-  // heard at all (802.15.4-2006 6.9: one frame at a time, half duplex).
+  // heard at all (802.15.4-2006 6.9: one frame at a time, half duplex). The
+  // dB values are only needed from the SHR test on (and for a trace).
   RxOutcome outcome;
   if (radio.IsTransmitting()) {
     outcome = RxOutcome::kHalfDuplex;
@@ -505,20 +525,20 @@ void Medium::TryLock(uint32_t aNode, const Signal& aSignal) {
     outcome = RxOutcome::kReceiverOff;
   } else if (slot.rx.active) {
     outcome = RxOutcome::kReceiverBusy;  // capture: the first frame keeps the receiver
-  } else if (rxPowerDbm < radio.Config().sensitivityDbm) {
+  } else if (mMemo->mwToDbm(signalMw) < radio.Config().sensitivityDbm) {
     outcome = RxOutcome::kBelowSensitivity;
-  } else if (sinrDb < radio.Config().minShrSinrDb) {
+  } else if (mMemo->ratioToDb(sinr) < radio.Config().minShrSinrDb) {
     outcome = RxOutcome::kShrNotDetected;
   } else {
+    const double sinrDb = mMemo->ratioToDb(sinr);
     Reception& rx = slot.rx;
     rx.active = true;
     rx.signalId = aSignal.id;
     rx.txNode = aSignal.node;
     rx.signalMw = signalMw;
     rx.interferenceMw = interferenceMw;
-    rx.rxPowerDbm = rxPowerDbm;
+    rx.rxPowerDbm = mMemo->mwToDbm(signalMw);
     rx.shrSinrDb = sinrDb;
-    rx.minSinrDb = sinrDb;
     rx.minSinr = sinr;
     rx.chunkStart = aSignal.start;
     rx.sfdTime = aSignal.start + kShrLength * kByteUs;
@@ -534,16 +554,18 @@ void Medium::TryLock(uint32_t aNode, const Signal& aSignal) {
     std::memcpy(rx.psdu, aSignal.psdu, aSignal.length);
     return;  // the outcome is traced when the frame ends
   }
-  // Not locked: traced now (only what the decision saw).
+  // Not locked: counted, and traced now (only what the decision saw).
+  CountRx(outcome, 0);
+  if (!TracesRx()) return;
   RxTrace trace{};
   trace.signalId = aSignal.id;
   trace.txNode = aSignal.node;
   trace.rxNode = aNode;
   trace.outcome = outcome;
   trace.time = mScheduler.Now();
-  trace.rxPowerDbm = rxPowerDbm;
-  trace.sinrDb = sinrDb;
-  trace.minSinrDb = sinrDb;
+  trace.rxPowerDbm = mMemo->mwToDbm(signalMw);
+  trace.sinrDb = mMemo->ratioToDb(sinr);
+  trace.minSinrDb = trace.sinrDb;
   EmitRx(trace);
 }
 
@@ -589,17 +611,7 @@ void Medium::EndSignal(uint32_t aSignalId) {
     if (!mNodes[node].used || !rx.active || rx.signalId != aSignalId) continue;
     if (truncated) {
       rx.active = false;
-      RxTrace trace{};
-      trace.signalId = aSignalId;
-      trace.txNode = rx.txNode;
-      trace.rxNode = node;
-      trace.outcome = RxOutcome::kTruncated;
-      trace.time = now;
-      trace.rxPowerDbm = rx.rxPowerDbm;
-      trace.sinrDb = rx.shrSinrDb;
-      trace.minSinrDb = rx.minSinrDb;
-      trace.bitErrors = rx.bitErrors;
-      EmitRx(trace);
+      EmitEndOfReception(rx, node, RxOutcome::kTruncated, now);
     } else {
       rx.active = false;  // marked first so callbacks see a consistent medium
       deliveries.push_back(node);
@@ -622,19 +634,7 @@ void Medium::EndSignal(uint32_t aSignalId) {
       ++rx.bitErrors;
       ++mCounters.injectedFrameErrors;
     }
-    RxTrace trace{};
-    trace.signalId = aSignalId;
-    trace.txNode = rx.txNode;
-    trace.rxNode = node;
-    trace.outcome = RxOutcome::kDelivered;
-    trace.time = now;
-    trace.rxPowerDbm = rx.rxPowerDbm;
-    trace.sinrDb = rx.shrSinrDb;
-    trace.minSinrDb = rx.minSinrDb;
-    trace.bitErrors = rx.bitErrors;
-    trace.rssiDbm = rx.rssiDbm;
-    trace.lqi = rx.lqi;
-    EmitRx(trace);
+    EmitEndOfReception(rx, node, RxOutcome::kDelivered, now);
 
     std::memcpy(psdu, rx.psdu, rx.length);  // callbacks may register nodes (vector growth)
     RxFrame frame;
@@ -662,17 +662,7 @@ void Medium::AbortReception(uint32_t aNode) {
   // Only this receiver's state changes: the others' chunks go on.
   CloseChunk(mNodes[aNode], mScheduler.Now());
   rx.active = false;
-  RxTrace trace{};
-  trace.signalId = rx.signalId;
-  trace.txNode = rx.txNode;
-  trace.rxNode = aNode;
-  trace.outcome = RxOutcome::kAborted;
-  trace.time = mScheduler.Now();
-  trace.rxPowerDbm = rx.rxPowerDbm;
-  trace.sinrDb = rx.shrSinrDb;
-  trace.minSinrDb = rx.minSinrDb;
-  trace.bitErrors = rx.bitErrors;
-  EmitRx(trace);
+  EmitEndOfReception(rx, aNode, RxOutcome::kAborted, mScheduler.Now());
 }
 
 void Medium::NodeChanged(uint32_t aNode) {

@@ -27,6 +27,7 @@ class AirtimeMeter final : public phy::MediumObserver {
     mAirtime += aTx.end - aTx.start;
     ++mFrames;
   }
+  bool ObservesRxOutcomes() const override { return false; }
   TimeUs Airtime() const { return mAirtime; }
   uint64_t Frames() const { return mFrames; }
 

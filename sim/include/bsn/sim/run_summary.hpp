@@ -34,7 +34,8 @@ struct NetworkSummary {
   uint64_t airFrames = 0;           // frames put on the air (retries, ACKs)
   double simSeconds = 0.0;
   double wallSeconds = 0.0;
-  uint64_t traceHash = 0;  // TraceHasher over the whole run (same seed, same hash)
+  bool hasTraceHash = false;  // RunOptions::traceHash was set
+  uint64_t traceHash = 0;     // TraceHasher over the whole run (same seed, same hash)
   // MAC security of the run's frames (plain-MAC runs; empty: not reported)
   // and the coordinator's rejections of received frames.
   std::string security;

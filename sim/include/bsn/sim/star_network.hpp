@@ -14,6 +14,10 @@ namespace bsn::sim {
 
 struct RunOptions {
   std::string pcapPath;  // empty: no capture
+  // Fold every tx start and rx outcome into RunSummary's trace hash
+  // (phy::TraceHasher): a one-number "same seed, same run" check, which costs
+  // a tenth of a busy run, so it is computed only when asked for.
+  bool traceHash = false;
   // Called every simulated 0.1 s with the fraction done (progress bar).
   std::function<void(double)> progress;
 };

@@ -96,6 +96,10 @@ class MediumObserver {
   // aAborted: the transmitter stopped before the planned end.
   virtual void HandleTxEnd(const TxTrace& aTx, bool aAborted) { (void)aTx, (void)aAborted; }
   virtual void HandleRxOutcome(const RxTrace& aRx) { (void)aRx; }
+  // false: HandleRxOutcome is never needed. Every receiver of every frame
+  // has an outcome, so when no observer wants them the Medium builds no
+  // RxTrace at all (a tenth of a busy run). Read once, by AddObserver.
+  virtual bool ObservesRxOutcomes() const { return true; }
 };
 
 // Totals since construction.
@@ -198,7 +202,13 @@ class Medium {
   // Called right after AddSignalPowers(aSignal).
   void TryLock(uint32_t aNode, const Signal& aSignal);
   void ApplyBitErrors(Reception& aRx, TimeUs aFrom, TimeUs aTo, double aSinr);
+  // Counts an outcome (every one) and hands its trace to the observers
+  // that want one (only then is it built: see ObservesRxOutcomes).
+  void CountRx(RxOutcome aOutcome, uint16_t aBitErrors);
   void EmitRx(const RxTrace& aTrace);
+  bool TracesRx() const { return !mRxObservers.empty(); }
+  // The outcome of a locked reception (delivered, truncated, aborted).
+  void EmitEndOfReception(const Reception& aRx, uint32_t aNode, RxOutcome aOutcome, TimeUs aNow);
   void FillTrace(const Signal& aSignal, TxTrace& aTrace) const;
   Signal* FindSignal(uint32_t aSignalId);
 
@@ -211,6 +221,7 @@ class Medium {
   std::vector<NodeSlot> mNodes;
   std::vector<Signal> mSignals;  // On the air now.
   std::vector<MediumObserver*> mObservers;
+  std::vector<MediumObserver*> mRxObservers;  // those of mObservers that want RxTraces
   struct Override {
     uint64_t key;
     double lossDb;

@@ -32,6 +32,7 @@ class PcapSniffer final : public MediumObserver {
   void Flush();
 
   void HandleTxStart(const TxTrace& aTx) override;
+  bool ObservesRxOutcomes() const override { return false; }
 
  private:
   void Write(const void* aData, size_t aLength);
