@@ -1,7 +1,7 @@
 # tests/sim: scenario parsing, the star network, rangetest.
 bsn_add_test(sim_test
   SOURCES scenario_test.cpp star_network_test.cpp range_test_test.cpp body_model_test.cpp
-    body_scenario_test.cpp motion_script_test.cpp crystal_clock_test.cpp
+    body_scenario_test.cpp motion_script_test.cpp crystal_clock_test.cpp join_retry_test.cpp
   LIBS bsn_sim)
 
 # The command line: a bad key exits 2 naming the key; --json is valid JSON

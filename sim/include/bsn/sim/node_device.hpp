@@ -36,6 +36,7 @@
 #include "bsn/phy/medium.hpp"
 #include "bsn/phy/sim_radio.hpp"
 #include "bsn/sim/crystal_clock.hpp"
+#include "bsn/sim/join_retry.hpp"
 #include "bsn/sim/sample_instants.hpp"
 #include "bsn/sim/sim_board.hpp"
 #include "bsn/stack/virtual_scheduler.hpp"
@@ -127,7 +128,7 @@ class CrystalTimeSource final : public mac::NetworkTimeSource {
   const CrystalClock& mClock;
 };
 
-class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObserver {
+class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObserver, public Joinable {
  public:
   NodeDevice(VirtualScheduler& aScheduler, phy::Medium& aMedium, const phy::Position& aPosition,
              const node::TruthProvider& aTruth, const NodeDeviceConfig& aConfig)
@@ -150,8 +151,7 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
         mApp(aConfig.crystalPpm != 0.0 ? static_cast<Scheduler&>(mLocalClock) : aScheduler, mSensors, mUplink,
              aConfig.bsnSlots ? static_cast<const node::NetworkClock&>(mSlotLink) : mClock, mBoard, &mLink, &mPoll),
         mStreamClient(aScheduler, mUplink, mSlotLink, mApp),
-        mRetryRng(aScheduler.CreateRng(aConfig.streamId + 3)),
-        mRetryTimer(aScheduler, &Timer::Member<NodeDevice, &NodeDevice::HandleRetryTimer>, this),
+        mRetry(aScheduler, aScheduler.CreateRng(aConfig.streamId + 3), *this),
         mKeySwitchTimer(aScheduler, &Timer::Member<NodeDevice, &NodeDevice::HandleKeySwitchTimer>, this) {
     mNwk.SetDataObserver(&mAps);
     mAdapter.Bind(mMac, mNlme, mNwk, nullptr);
@@ -208,9 +208,9 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
   coordinator::JoinerSecurity& Security() { return mJoiner; }
 
   // Joins; a failed attempt (e.g. association frames of several nodes
-  // colliding) is retried after a random 0.2-0.6 s until joined.
-  Error Join() {
-    mWantJoined = true;
+  // colliding) is retried after a random 0.2-0.6 s until joined (JoinRetry).
+  Error Join() override {
+    mRetry.Want();
     nwk::NlmeConfig config;
     config.role = nwk::DeviceType::kEndDevice;
     config.channelMask = mConfig.channelMask;
@@ -218,7 +218,7 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
     return mNlme.Join(config);
   }
 
-  bool IsJoined() const { return mJoined; }
+  bool IsJoined() const override { return mJoined; }
   uint16_t ShortAddress() const { return mShortAddress; }
   phy::SimRadio& Radio() { return mRadio; }
   mac::Mac& Mac() { return mMac; }
@@ -240,8 +240,7 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
   void HandleNetworkFormed(Error) override {}
   void HandleJoined(Error aStatus, uint16_t aShortAddress, bool) override {
     if (aStatus != Error::kNone) {
-      ++mJoinFailures;
-      if (mWantJoined) mRetryTimer.StartIn(kRetryMinUs + static_cast<TimeUs>(mRetryRng.Uniform(kRetrySpreadUs)));
+      mRetry.HandleJoinFailed();
       return;
     }
     mJoined = true;
@@ -273,21 +272,15 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
     mApp.Stop();
     mStreamClient.Stop();
     // Told to leave and rejoin (e.g. by a coordinator that restarted): join again.
-    if ((aRejoin || mJoinAgain) && mWantJoined) mRetryTimer.StartIn(kRetryMinUs + static_cast<TimeUs>(mRetryRng.Uniform(kRetrySpreadUs)));
+    if (aRejoin || mJoinAgain) mRetry.HandleLeftToRejoin();
     mJoinAgain = false;
   }
   void HandleChildJoined(uint16_t, uint64_t) override {}
   void HandleChildLeft(uint16_t) override {}
 
-  uint32_t JoinFailures() const { return mJoinFailures; }
+  uint32_t JoinFailures() const { return mRetry.FailedJoins(); }
 
  private:
-  static constexpr TimeUs kRetryMinUs = 200000;
-  static constexpr uint32_t kRetrySpreadUs = 400000;
-
-  void HandleRetryTimer() {
-    if (!mJoined && mWantJoined && Join() != Error::kNone) mRetryTimer.StartIn(kRetryMinUs);
-  }
   void HandleKeySwitchTimer() { (void)mJoiner.SwitchToNextKey(); }
   // The application runs; in a BSN network the node asks for its stream
   // (again after a rejoin: the coordinator released the old one).
@@ -320,13 +313,10 @@ class NodeDevice final : public nwk::NlmeObserver, public coordinator::JoinerObs
   node::MacLinkStatus mLink;
   node::NodeApp mApp;
   node::SlotStreamClient mStreamClient;
-  Rng mRetryRng;
-  Timer mRetryTimer;
+  JoinRetry mRetry;
   Timer mKeySwitchTimer;  // Sleepy node: the held next key becomes current (HandleNextKeyHeld).
   Error mSettingsStatus = Error::kNone;
   Error mSecurityStatus = Error::kNone;
-  bool mWantJoined = false;
-  uint32_t mJoinFailures = 0;
   bool mJoined = false;
   bool mJoinAgain = false;  // Leaving after a key wait expired.
   uint16_t mShortAddress = 0xffff;

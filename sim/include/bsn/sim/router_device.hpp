@@ -22,6 +22,7 @@
 #include "bsn/nwk/nwk_data_service.hpp"
 #include "bsn/phy/medium.hpp"
 #include "bsn/phy/sim_radio.hpp"
+#include "bsn/sim/join_retry.hpp"
 #include "bsn/sim/node_device.hpp"
 #include "bsn/stack/virtual_scheduler.hpp"
 
@@ -49,7 +50,8 @@ struct RouterDeviceCounters {
 class RouterDevice final : public nwk::NlmeObserver,
                            public nwk::ApsObserver,
                            public coordinator::JoinerObserver,
-                           public coordinator::AdapterPolicy {
+                           public coordinator::AdapterPolicy,
+                           public Joinable {
  public:
   RouterDevice(VirtualScheduler& aScheduler, phy::Medium& aMedium, const phy::Position& aPosition,
                const RouterDeviceConfig& aConfig)
@@ -62,8 +64,7 @@ class RouterDevice final : public nwk::NlmeObserver,
         mAps(aScheduler, mNwk, *this),
         mNlme(aScheduler, mAdapter, mNwk, mNwkRng, *this),
         mChildren(mJoiner, mNwk, mNlme),
-        mRetryRng(aScheduler.CreateRng(aConfig.streamId + 3)),
-        mRetryTimer(aScheduler, &Timer::Member<RouterDevice, &RouterDevice::HandleRetryTimer>, this) {
+        mRetry(aScheduler, aScheduler.CreateRng(aConfig.streamId + 3), *this) {
     mNwk.SetDataObserver(&mAps);
     mAdapter.Bind(mMac, mNlme, mNwk, this);
     // As persistent a CSMA-CA as the nodes (NodeDevice): a relayed batch is
@@ -87,9 +88,9 @@ class RouterDevice final : public nwk::NlmeObserver,
   Error SecurityStatus() const { return mSecurityStatus; }
   ByteView InstallCode() const { return ByteView(mConfig.installCode, sizeof(mConfig.installCode)); }
 
-  // Joins as a router; a failed attempt is retried after 0.2-0.6 s.
-  Error Join() {
-    mWantJoined = true;
+  // Joins as a router; a failed attempt is retried after 0.2-0.6 s (JoinRetry).
+  Error Join() override {
+    mRetry.Want();
     nwk::NlmeConfig config;
     config.role = nwk::DeviceType::kRouter;
     config.channelMask = mConfig.channelMask;
@@ -99,7 +100,7 @@ class RouterDevice final : public nwk::NlmeObserver,
 
   // Joined and (with security) holding the network key: relaying and admitting.
   bool IsReady() const { return mJoined && (mConfig.security == NodeSecurityMode::kNone || mHasKey); }
-  bool IsJoined() const { return mJoined; }
+  bool IsJoined() const override { return mJoined; }
   uint16_t ShortAddress() const { return mNlme.ShortAddress(); }
   mac::Mac& Mac() { return mMac; }
   phy::SimRadio& Radio() { return mRadio; }
@@ -108,14 +109,13 @@ class RouterDevice final : public nwk::NlmeObserver,
   coordinator::JoinerSecurity& Security() { return mJoiner; }
   const coordinator::RouterSecurity& ChildAdmission() const { return mChildren; }
   const RouterDeviceCounters& Counters() const { return mCounters; }
-  uint32_t JoinFailures() const { return mJoinFailures; }
+  uint32_t JoinFailures() const { return mRetry.FailedJoins(); }
 
   // nwk::NlmeObserver.
   void HandleNetworkFormed(Error) override {}
   void HandleJoined(Error aStatus, uint16_t, bool) override {
     if (aStatus != Error::kNone) {
-      ++mJoinFailures;
-      if (mWantJoined) mRetryTimer.StartIn(kRetryMinUs + static_cast<TimeUs>(mRetryRng.Uniform(kRetrySpreadUs)));
+      mRetry.HandleJoinFailed();
       return;
     }
     mJoined = true;
@@ -126,7 +126,7 @@ class RouterDevice final : public nwk::NlmeObserver,
   }
   void HandleLeft(bool aRejoin) override {
     mJoined = false;
-    if (aRejoin && mWantJoined) mRetryTimer.StartIn(kRetryMinUs + static_cast<TimeUs>(mRetryRng.Uniform(kRetrySpreadUs)));
+    if (aRejoin) mRetry.HandleLeftToRejoin();
   }
   void HandleChildJoined(uint16_t, uint64_t) override { ++mCounters.childrenJoined; }
   void HandleChildLeft(uint16_t aShortAddress) override {
@@ -154,13 +154,6 @@ class RouterDevice final : public nwk::NlmeObserver,
   }
 
  private:
-  static constexpr TimeUs kRetryMinUs = 200000;
-  static constexpr uint32_t kRetrySpreadUs = 400000;
-
-  void HandleRetryTimer() {
-    if (!mJoined && mWantJoined && Join() != Error::kNone) mRetryTimer.StartIn(kRetryMinUs);
-  }
-
   // Declaration order is construction order (each layer after what it calls).
   RouterDeviceConfig mConfig;
   phy::SimRadio mRadio;
@@ -173,14 +166,11 @@ class RouterDevice final : public nwk::NlmeObserver,
   nwk::ApsDataService mAps;
   nwk::Nlme mNlme;
   coordinator::RouterSecurity mChildren;
-  Rng mRetryRng;
-  Timer mRetryTimer;
+  JoinRetry mRetry;
   RouterDeviceCounters mCounters;
   Error mSecurityStatus = Error::kNone;
-  bool mWantJoined = false;
   bool mJoined = false;
   bool mHasKey = false;
-  uint32_t mJoinFailures = 0;
 };
 
 }  // namespace bsn::sim
