@@ -25,6 +25,12 @@ if(BSN_PORTABLE_ONLY)
 else()
   # The host libraries also go into the Python extension module.
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  # -fPIC alone makes every function with external linkage interposable, so
+  # GCC does not inline a library's own small functions into their callers
+  # (the simulator's scheduler heap and Medium spent a fifth of a busy run in
+  # such calls). Nothing here interposes a symbol.
+  add_compile_options($<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-fno-semantic-interposition>
+                      $<$<COMPILE_LANG_AND_ID:C,GNU,Clang>:-fno-semantic-interposition>)
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)
   find_package(nanopb REQUIRED CONFIG)
   find_package(Boost 1.74 REQUIRED)

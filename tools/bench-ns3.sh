@@ -3,14 +3,21 @@
 # delivery of both and speed as simulated node-seconds per wall second.
 # Needs Debian's libns3-dev (optional; not in setup.sh) and a build with
 # bench_ns3_star (bench/ns3, configured where ns-3 is found) and bsn.
-# Usage: tools/bench-ns3.sh [BUILD_DIR] (default build/release)
+# Usage: tools/bench-ns3.sh [--instructions] [BUILD_DIR] (default build/release)
 # Wall times: ours is RunStar (setup, run, summary); ns-3's is setup, Run and
 # Destroy, and its Run alone is shown too; each the best of REPEATS runs
-# (default 3).
+# (default 3). --instructions: executed instructions instead (callgrind,
+# needs valgrind), which machine load does not move: see
+# tools/bench-ns3-instructions.sh.
 # Points: 1, 8, 24 nodes at 10 and 100 Hz, 20-octet payload, 5 m, seed 1;
 # duration 10 s at 10 Hz, 2 s at 100 Hz (DURATION_10, DURATION_100 override).
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
+mode=wall
+if [ "${1:-}" = "--instructions" ]; then
+  mode=instructions
+  shift
+fi
 build=${1:-$root/build/release}
 bsn=$build/tools/bsn
 ns3=$build/bench/ns3/bench_ns3_star
@@ -20,6 +27,10 @@ for tool in "$bsn" "$ns3"; do
     exit 2
   fi
 done
+if [ "$mode" = instructions ]; then
+  . "$root/tools/bench-ns3-instructions.sh"
+  exit 0
+fi
 security=""
 if "$bsn" sim star --seconds 0.01 --set security=none --json >/dev/null 2>&1; then
   security="--set security=none"

@@ -86,6 +86,24 @@ TEST(ErrorModelTest, BerIsHalfWithoutSignalAndFallsMonotonically) {
   }
 }
 
+// The Medium skips the exact sum where this bound already rules an error
+// out, so the bound must hold everywhere it is used, and be tight enough
+// to be worth it (within a factor of 2.5 wherever the BER is not tiny).
+TEST(ErrorModelTest, BerBoundHoldsFromSinr1AndIsTight) {
+  for (int i = 0; i <= 200000; ++i) {
+    const double sinr = kOqpskBerBoundMinSinr + (kOqpskErrorFreeSinr - kOqpskBerBoundMinSinr) * i / 200000.0;
+    const double ber = OqpskBitErrorRate(sinr);
+    const double bound = OqpskBitErrorRateBound(sinr);
+    ASSERT_GE(bound, ber) << "SINR " << sinr;
+    if (sinr <= kOqpskBerPositiveMaxSinr) {
+      ASSERT_GT(ber, 0.0) << "SINR " << sinr;
+    }
+    if (sinr >= 2.0 && ber > 1e-290) {
+      ASSERT_LE(bound, 2.5 * ber) << "SINR " << sinr;
+    }
+  }
+}
+
 TEST(ErrorModelTest, LongerFramesFailMoreOften) {
   EXPECT_LT(PacketErrorRate(0.0, 10), PacketErrorRate(0.0, 50));
   EXPECT_LT(PacketErrorRate(0.0, 50), PacketErrorRate(0.0, 127));

@@ -400,13 +400,24 @@ void Medium::ApplyBitErrors(Reception& aRx, TimeUs aFrom, TimeUs aTo, double aSi
   // frame is lost whatever its later bits; they are not drawn (a receiver
   // locked under a strong interferer would otherwise draw dozens).
   if (aRx.bitErrors > 0) return;
-  const double ber = mMemo->ber(aSinr);
-  if (ber <= 0.0) return;
   // Independent errors with probability ber: the gap to the first one is
-  // geometric (exact, one logarithm per chunk).
-  const double logKeep = mMemo->logKeep(ber);
-  const double uniform = 1.0 - mErrorRng.NextDouble();  // (0, 1]
-  const double position = static_cast<double>(first) + std::floor(std::log(uniform) / logKeep);
+  // geometric (exact, one logarithm per chunk), drawn whenever ber > 0.
+  double logUniform;
+  if (aSinr >= kOqpskBerBoundMinSinr && aSinr <= kOqpskBerPositiveMaxSinr) {
+    // ber > 0 here, so the draw is due; most such chunks are error-free,
+    // which the bound shows without the 15-term sum: the first error is
+    // past the chunk when -log(u) >= bits * -log(1 - ber), and
+    // -log(1 - ber) <= ber / (1 - ber) <= bound / (1 - bound).
+    logUniform = std::log(1.0 - mErrorRng.NextDouble());  // u in (0, 1]
+    const double bound = OqpskBitErrorRateBound(aSinr);
+    const double gapBound = static_cast<double>(last - first) * (bound / (1.0 - bound)) * (1.0 + 1e-9);
+    if (-logUniform >= gapBound) return;
+  } else {
+    if (!(mMemo->ber(aSinr) > 0.0)) return;
+    logUniform = std::log(1.0 - mErrorRng.NextDouble());
+  }
+  const double logKeep = mMemo->logKeep(mMemo->ber(aSinr));
+  const double position = static_cast<double>(first) + std::floor(logUniform / logKeep);
   if (position >= static_cast<double>(last)) return;
   const int32_t bit = static_cast<int32_t>(position);
   // Octets go on air LSB first (802.15.4-2006 6.3).

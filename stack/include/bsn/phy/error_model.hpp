@@ -5,6 +5,7 @@
 // free functions let tests, benches and `bsn phy-demo` print the curves.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 namespace bsn::phy {
@@ -16,6 +17,18 @@ double OqpskBitErrorRate(double aSinrLinear);
 // From this linear SINR (18.75 dB) up, every term of the sum underflows and
 // the BER is exactly 0.
 constexpr double kOqpskErrorFreeSinr = 75.0;
+
+// A cheap upper bound of OqpskBitErrorRate (one exp instead of fifteen)
+// from SINR 1 (0 dB) up: there the sum's terms fall in size from k = 2 on,
+// so the alternating sum is at most its first term, 120 exp(-10 SINR), and
+// BER <= 4 exp(-10 SINR); the bound doubles that to stay above the
+// computed BER's rounding. The Medium uses it to see that a chunk is surely
+// error-free before it evaluates the sum.
+constexpr double kOqpskBerBoundMinSinr = 1.0;
+inline double OqpskBitErrorRateBound(double aSinrLinear);
+// Up to here (17.8 dB) the computed BER is surely > 0 (its first term is
+// normal, the others far smaller); from kOqpskErrorFreeSinr on it is 0.
+constexpr double kOqpskBerPositiveMaxSinr = 60.0;
 
 // Same, with the SINR in dB.
 double OqpskBitErrorRateDb(double aSinrDb);
@@ -36,5 +49,7 @@ double RatioToDb(double aRatio);
 // figure: -174 dBm/Hz + 10 log10(B) + NF. For B = 2 MHz and NF = 0 this is
 // -111.0 dBm.
 double ThermalNoiseDbm(double aBandwidthHz, double aNoiseFigureDb);
+
+inline double OqpskBitErrorRateBound(double aSinrLinear) { return 8.0 * std::exp(-10.0 * aSinrLinear); }
 
 }  // namespace bsn::phy
