@@ -207,7 +207,9 @@ void Coordinator::HandleRotationTimer() {
     // The removed node's row may linger until its leave is confirmed; it is
     // no longer commissioned.
     if (!record.inUse || record.ieeeAddress == 0 || !mSecurity->IsCommissioned(record.ieeeAddress)) continue;
-    IgnoreError(mSecurity->SendNextKey(record.ieeeAddress, record.shortAddress, mNwk));  // Counted there.
+    // Counted there. No room in the MAC queue (kBusy, bounded there): this
+    // node again after the interval, once frames have drained.
+    if (mSecurity->SendNextKey(record.ieeeAddress, record.shortAddress, mNwk) == Error::kBusy) --mRotationCursor;
     mRotationTimer.StartIn(kKeyRotationSendInterval);
     return;
   }

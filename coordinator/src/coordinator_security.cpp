@@ -302,6 +302,7 @@ Error CoordinatorSecurity::BeginKeyRotation() {
   }
   if (crypto::ConstantTimeEquals(mNextKey, mNetworkKey, sizeof(mNextKey))) return Error::kInvalidState;
   mRotating = true;
+  mNextKeyRoomWaits = 0;
   ++mCounters.keyRotations;
   return Error::kNone;
 }
@@ -321,6 +322,12 @@ Error CoordinatorSecurity::SendNextKey(uint64_t aIeee, uint16_t aShortAddress, n
   if (error == Error::kNone) error = aNwk.SendNwkData(aShortAddress, writer.Written(), 0);
   if (error == Error::kNone) {
     ++mCounters.nextKeysSent;
+  } else if (error == Error::kNoBufs && mNextKeyRoomWaits < kMaxNextKeyRoomWaits) {
+    // The queue is full (in a beacon-enabled PAN it drains only in the
+    // CAP): this copy waits for room instead of being lost.
+    ++mNextKeyRoomWaits;
+    ++mCounters.nextKeySendsDeferred;
+    error = Error::kBusy;
   } else {
     ++mCounters.nextKeySendFailures;
   }

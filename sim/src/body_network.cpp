@@ -606,6 +606,11 @@ NodeDevice& BodyNetwork::Node(size_t aIndex) {
   return *mImpl->nodes[aIndex];
 }
 
+coordinator::CoordinatorDevice& BodyNetwork::Coordinator() {
+  if (!mImpl->coordinator) throw std::logic_error("body network: the coordinator is off");
+  return *mImpl->coordinator;
+}
+
 BodyNetworkResult BodyNetwork::Finish() {
   if (mImpl->finished) throw std::logic_error("body network: Finish() called twice");
   mImpl->finished = true;

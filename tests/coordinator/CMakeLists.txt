@@ -19,3 +19,8 @@ bsn_add_test(key_rotation_frames_test
 bsn_add_test(trust_centre_frames_test
   SOURCES trust_centre_frames_test.cpp
   LIBS bsn_coordinator)
+
+# Key rotation: a Transport-Key refused for a full queue waits for room (bounded).
+bsn_add_test(key_rotation_room_test
+  SOURCES key_rotation_room_test.cpp
+  LIBS bsn_coordinator)

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bsn/coordinator/coordinator_device.hpp"
 #include "bsn/crypto/software_aes_engine.hpp"
 #include "bsn/host/decoder.hpp"
 #include "bsn/host/node_command.hpp"
@@ -276,6 +277,17 @@ TEST(BodyBsnTest, KeyRotationReachesTheScheduleAndLocksOutTheRemovedNode) {
   for (size_t i = 0; i < 6; ++i) EXPECT_NE(CurrentNetworkKey(network.Node(i)), oldKey) << i;
   EXPECT_EQ(CurrentNetworkKey(removed), oldKey);  // it never got the new one
   std::printf("every node switched %.2f s after the removal\n", (network.Now() - kRemoveAt) / 1e6);
+  // Every copy of every node's next key went out before the switch, none
+  // dropped for want of room in the coordinator's MAC queue: here the
+  // Transport-Keys drain only through the CAP, so a refused one waits for
+  // room and is sent again. Before, the last two of round 2 were refused
+  // (kNoBufs) and skipped.
+  const coordinator::CoordinatorSecurityCounters& rotation = network.Coordinator().Security()->Counters();
+  std::printf("rotation: %u next keys sent, %u waited for room, %u failed\n", rotation.nextKeysSent,
+              rotation.nextKeySendsDeferred, rotation.nextKeySendFailures);
+  EXPECT_EQ(rotation.keySwitches, 1u);
+  EXPECT_EQ(rotation.nextKeySendFailures, 0u);
+  EXPECT_EQ(rotation.nextKeysSent, 6u * coordinator::kKeyRotationRounds);
 
   // Forged while the coordinator still accepts the old key from nodes that
   // have not switched (its grace ends at least 2 s after its own switch),
@@ -301,6 +313,13 @@ TEST(BodyBsnTest, KeyRotationReachesTheScheduleAndLocksOutTheRemovedNode) {
   EXPECT_FALSE(result.nodes[6].joined);
   EXPECT_NE(result.nodes[6].stream, "admitted");
   EXPECT_FALSE(removed.SlotLink().IsStreaming());
+  // Each node held both copies of its next key, and before its switch: a
+  // copy arriving after it is refused as stale (nextKeysRefused).
+  for (size_t i = 0; i < 6; ++i) {
+    const coordinator::JoinerCounters& joiner = network.Node(i).Security().Counters();
+    EXPECT_EQ(joiner.nextKeysHeld, coordinator::kKeyRotationRounds) << i;
+    EXPECT_EQ(joiner.nextKeysRefused, 0u) << i;
+  }
   // The others streamed on through the switch: every sample once, in order
   // (the forged batch added none to the victim), and at least 99 % of the
   // samples taken after the removal reached the host (but the last beacon

@@ -48,7 +48,9 @@ constexpr size_t kRejoinHintSlots = 8;
 
 // Network-key rotation after a removal (CoordinatorSecurity step 5): the
 // next key goes to one remaining node every kKeyRotationSendInterval (the
-// MAC queue holds 8 frames), every node kKeyRotationRounds times (a lost
+// MAC queue holds 8 frames; a copy it has no room for is sent again one
+// interval later, CoordinatorSecurity::SendNextKey's kBusy, bounded by
+// kMaxNextKeyRoomWaits), every node kKeyRotationRounds times (a lost
 // Transport-Key is sent again), then Switch-Key; a node that missed every
 // copy rejoins by its install code.
 constexpr TimeUs kKeyRotationSendInterval = Milliseconds(10);

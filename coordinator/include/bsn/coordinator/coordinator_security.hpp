@@ -53,6 +53,14 @@ constexpr size_t kMaxRemoteJoiners = 8;
 // verifies its key (wrong install code) or whose router is gone must not
 // hold a slot, and keep the NWK busy, for ever.
 constexpr uint8_t kMaxRemoteKeySends = 8;
+// Transport-Keys of one rotation that may wait for room in the MAC queue
+// (SendNextKey's kBusy) before a refused one is skipped as a failure. In a
+// beacon-enabled PAN frames drain only through the CAP, so the queue can
+// stay full for a beacon interval; the rotation driver tries again every
+// kKeyRotationSendInterval (10 ms): 100 waits, 1 s in all, against a
+// channel that lets nothing out. The removed device's key works until the
+// switch, so the waits must stay bounded.
+constexpr uint16_t kMaxNextKeyRoomWaits = 100;
 
 struct CoordinatorSecurityCounters {
   uint32_t commissioned = 0;          // Install codes accepted.
@@ -65,6 +73,7 @@ struct CoordinatorSecurityCounters {
   uint32_t keyRotations = 0;          // Rotations begun (a new network key drawn).
   uint32_t nextKeysSent = 0;          // APS-secured Transport-Key commands of a rotation handed to the NWK.
   uint32_t nextKeySendFailures = 0;   // The NWK refused one, or the device has no link key here.
+  uint32_t nextKeySendsDeferred = 0;  // Refused for want of room in the NWK/MAC queue: to be tried again (kBusy).
   uint32_t keySwitches = 0;           // Switch-Key broadcasts (the new key current here).
   uint32_t updatesReceived = 0;       // Update-Device commands from routers (under the network key).
   uint32_t updatesRefused = 0;        // Update-Device commands not from a router child under the network key, malformed, or table full.
@@ -153,7 +162,10 @@ class CoordinatorSecurity final : public nwk::NldeObserver {
   // The next key to aIeee (at aShortAddress), APS-secured under the
   // key-transport key of its install code. kNotFound: not commissioned
   // here (an allow-listed device has no link key: it cannot follow a
-  // rotation and must be re-admitted); kInvalidState: not rotating.
+  // rotation and must be re-admitted); kInvalidState: not rotating;
+  // kBusy: no room in the NWK/MAC queue now, call again for this device
+  // later (nextKeySendsDeferred); kNoBufs: no room once this rotation's
+  // kMaxNextKeyRoomWaits are spent (a failure: that copy is not sent).
   [[nodiscard]] Error SendNextKey(uint64_t aIeee, uint16_t aShortAddress, nwk::NldeDataSink& aNwk);
   // Broadcasts Switch-Key (radius 1, under the current key), then makes
   // the next key current here; key transports to joiners carry it from now.
@@ -219,6 +231,7 @@ class CoordinatorSecurity final : public nwk::NldeObserver {
   bool mRotating = false;
   uint8_t mKeySequence = 0;
   uint8_t mNextKey[crypto::kAesKeySize] = {};
+  uint16_t mNextKeyRoomWaits = 0;  // This rotation's kBusy answers so far.
   // APS security frame counter (nonces under key-transport keys): never
   // below the MAC's persisted counter, so it does not repeat after a reboot.
   uint32_t mApsFrameCounter = 0;

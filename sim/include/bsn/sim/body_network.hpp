@@ -19,6 +19,10 @@
 #include "bsn/stack/bytes.hpp"
 #include "bsn/stack/time.hpp"
 
+namespace bsn::coordinator {
+class CoordinatorDevice;
+}  // namespace bsn::coordinator
+
 namespace bsn::sim {
 
 // lower-body-7: pelvis, both thighs, shanks and feet (sensor 5 cm in front
@@ -141,6 +145,8 @@ class BodyNetwork {
   // For tests and tools.
   size_t NodeCount() const;
   class NodeDevice& Node(size_t aIndex);
+  // The coordinator now (std::logic_error while a restart fault has it off).
+  coordinator::CoordinatorDevice& Coordinator();
 
  private:
   struct Impl;
