@@ -30,7 +30,7 @@ for rate in 10 100; do
   if [ "$rate" = 10 ]; then duration=${DURATION_10:-10}; else duration=${DURATION_100:-2}; fi
   for nodes in 1 8 24; do
     ours=$(count 'bsn::sim::RunStar*' "$bsn" sim star --json --seed 1 --set nodes=$nodes --set rate=$rate \
-      --set payload=20 --set distance=5 --set duration=$duration --set security=none)
+      --set payload=20 --set distance=5 --set duration=$duration --set security=none $same_span)
     ours_delivery=$(/usr/bin/python3 -c 'import json,sys; print("%.4f" % json.load(sys.stdin)["network"]["delivery_ratio"])' <"$work/stdout")
     theirs=$(count 'main' "$ns3" $nodes $rate 20 5 $duration 1)
     their_delivery=$(/usr/bin/python3 -c 'import json,sys; print("%.4f" % json.load(sys.stdin)["delivery_ratio"])' <"$work/stdout")

@@ -27,6 +27,9 @@ for tool in "$bsn" "$ns3"; do
     exit 2
   fi
 done
+# Both simulate the same span: ns3_star.cpp stops 0.1 s after the duration,
+# so ours drains 0.1 s too (its default is 0.5 s; the star's `drain` key).
+same_span="--set drain=0.1"
 if [ "$mode" = instructions ]; then
   . "$root/tools/bench-ns3-instructions.sh"
   exit 0
@@ -49,7 +52,7 @@ for rate in 10 100; do
     theirs_all=""
     for repeat in $(seq "${REPEATS:-3}"); do
       ours=$("$bsn" sim star --json --seed $seed --set nodes=$nodes --set rate=$rate --set payload=$payload \
-        --set distance=$distance --set duration=$duration $security)
+        --set distance=$distance --set duration=$duration $security $same_span)
       theirs=$("$ns3" $nodes $rate $payload $distance $duration $seed)
       ours_all="$ours_all$(printf '%s' "$ours" | tr -d '\n')~"
       theirs_all="$theirs_all$(printf '%s' "$theirs" | tr -d '\n')~"

@@ -577,6 +577,7 @@ Scenario ParseScenario(const std::string& aText, const std::string& aSourceName,
   top.Integer("tx_power_dbm", -30, 10, scenario.star.txPowerDbm);
   top.Bool("rx_off_when_idle", scenario.star.rxOffWhenIdle);
   top.Number("crystal_ppm", 0.0, 1000.0, scenario.star.crystalPpm);
+  top.Number("drain", 0.0, 10.0, scenario.star.drain);
   top.Choice("security", SecurityLevelNames(), scenario.star.security);
   CheckStarSecurity(context, root, scenario.star);
   if (const toml::table* table = top.Table("channel_model")) {

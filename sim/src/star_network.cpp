@@ -295,8 +295,9 @@ RunSummary RunStar(const Scenario& aScenario, const RunOptions& aOptions) {
   for (auto& device : devices) device->StopGenerating();
   interferers.StopAll();
   // Let frames in flight finish: the worst case with the default PIB is
-  // (macMaxFrameRetries + 1) x (5 backoffs + airtime + ACK wait), well under 0.5 s.
-  scheduler.RunFor(500000);
+  // (macMaxFrameRetries + 1) x (5 backoffs + airtime + ACK wait), well under
+  // the default drain of 0.5 s.
+  scheduler.RunFor(static_cast<TimeUs>(std::llround(star.drain * 1e6)));
   if (sniffer) {
     sniffer->Flush();
     if (!sniffer->Ok()) throw std::runtime_error("write to pcap '" + aOptions.pcapPath + "' failed");

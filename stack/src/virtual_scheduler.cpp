@@ -59,10 +59,32 @@ void VirtualScheduler::Remove(Timer& aTimer) {
   }
 }
 
+Timer* VirtualScheduler::PopFront() {
+  Timer* front = mHeap.front();
+  Timer* last = mHeap.back();
+  mHeap.pop_back();
+  if (mHeap.empty()) return front;
+  // Bottom-up: the hole at the root goes down along the earlier child to a
+  // leaf (one comparison a level), then the last timer fills it and sifts
+  // up, which is short: it came from the bottom. Half the comparisons of
+  // sifting the last timer down from the root, and the same order.
+  size_t hole = 0;
+  const size_t count = mHeap.size();
+  for (;;) {
+    size_t child = 2 * hole + 1;
+    if (child >= count) break;
+    if (child + 1 < count && Before(mHeap[child + 1], mHeap[child])) ++child;
+    Place(hole, mHeap[child]);
+    hole = child;
+  }
+  Place(hole, last);
+  SiftUp(hole);
+  return front;
+}
+
 bool VirtualScheduler::RunOne() {
   if (mHeap.empty()) return false;
-  Timer* timer = mHeap.front();
-  Remove(*timer);
+  Timer* timer = PopFront();
   if (timer->FireTime() > mNow) mNow = timer->FireTime();
   ++mEventsRun;
   timer->Fire();

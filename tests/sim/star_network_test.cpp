@@ -53,6 +53,24 @@ TEST(StarNetworkTest, HeavyLoadLosesFramesToContention) {
   EXPECT_GT(heavy.network.latencyP99Ms, light.network.latencyP99Ms);
 }
 
+// After the duration the MAC queues of a saturated network still hold
+// frames: the drain lets them finish and count; with none they are lost.
+TEST(StarNetworkTest, DrainLetsQueuedFramesFinish) {
+  const std::vector<std::string> saturated = {"duration=1", "nodes=8", "rate=100", "security=none"};
+  std::vector<std::string> none = saturated;
+  none.push_back("drain=0");
+  const RunSummary cut = RunStar(LoadScenario("star", none));
+  const RunSummary drained = RunStar(LoadScenario("star", saturated));  // default 0.5 s
+  EXPECT_EQ(cut.network.framesSent, drained.network.framesSent);
+  EXPECT_GT(drained.network.framesDelivered, cut.network.framesDelivered + 8);
+  try {
+    LoadScenario("star", {"drain=11"});
+    ADD_FAILURE() << "drain=11 accepted";
+  } catch (const ScenarioError& error) {
+    EXPECT_NE(std::string(error.what()).find("drain"), std::string::npos) << error.what();
+  }
+}
+
 TEST(StarNetworkTest, SameSeedSameRunDifferentSeedDifferentRun) {
   const std::string pathA = testing::TempDir() + "star_a.pcap";
   const std::string pathB = testing::TempDir() + "star_b.pcap";

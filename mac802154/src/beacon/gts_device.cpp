@@ -242,8 +242,8 @@ void GtsDevice::HandleTxDone(Error aStatus, TimeUs aSfdTime) {
   mTimer.StartAt(mScheduler.Now() + IfsAfter(length) - phy::kTurnaroundUs);
 }
 
-bool GtsDevice::HandleRxFrame(const phy::RxFrame& aFrame) {
-  if (!mAwaitingAck || aFrame.length != kAckPsduLength || aFrame.fcs == phy::RxFcs::kInvalid) return false;
+bool GtsDevice::HandleAwaitedAck(const phy::RxFrame& aFrame) {
+  if (aFrame.length != kAckPsduLength || aFrame.fcs == phy::RxFcs::kInvalid) return false;
   Frame ack;
   if (ParseFrame(ByteView(aFrame.psdu, aFrame.length), ack) != Error::kNone || !ack.IsAck() || !ack.fcsOk) {
     return false;

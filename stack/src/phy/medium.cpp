@@ -77,7 +77,10 @@ struct Medium::Reception {
   uint8_t lqi = 0;
   uint8_t channel = 0;
   uint8_t length = 0;
-  uint8_t psdu[kMaxPsduLength];
+  // The PSDU bits flipped so far (bitErrors of them: the first bit error,
+  // then an injected frame error); the frame's octets stay in its Signal
+  // and are copied once per delivery, not per receiver that locks on.
+  int32_t flippedBits[2] = {};
 };
 
 struct Medium::NodeSlot {
@@ -157,6 +160,8 @@ Medium::Medium(Scheduler& aScheduler, uint64_t aSeed, const MediumConfig& aConfi
       mFerRng(aSeed, kFrameErrorStream) {
   mNodes.reserve(64);
   mSignals.reserve(16);
+  mPowerStride = 64;
+  mSignalPowers.reserve(16 * mPowerStride);
   mDeliverList.reserve(64);
 }
 
@@ -268,13 +273,29 @@ uint32_t Medium::RegisterNode(SimRadio* aRadio, const Position& aPosition) {
   slot.position = aPosition;
   mNodes.push_back(slot);
   const uint32_t node = static_cast<uint32_t>(mNodes.size() - 1);
+  EnsurePowerStride();
   // Signals already on the air reach it too (AddSignalPowers builds on totalMw).
-  if (aRadio != nullptr && !mSignals.empty()) {
-    double total = 0.0;
-    for (const Signal& signal : mSignals) total += SignalPowerAtMw(signal, mNodes[node], node);
-    mNodes[node].totalMw = total;
+  double total = 0.0;
+  for (size_t i = 0; i < mSignals.size(); ++i) {
+    const double power = aRadio != nullptr ? SignalPowerAtMw(mSignals[i], mNodes[node], node) : 0.0;
+    PowerRow(i)[node] = power;
+    total += power;
   }
+  mNodes[node].totalMw = total;
   return node;
+}
+
+void Medium::EnsurePowerStride() {
+  if (mPowerStride >= mNodes.size()) return;
+  const size_t stride = std::max<size_t>(64, 2 * mNodes.size());
+  std::vector<double> powers(mSignals.size() * stride, 0.0);
+  for (size_t i = 0; i < mSignals.size(); ++i) {
+    std::copy(mSignalPowers.begin() + static_cast<ptrdiff_t>(i * mPowerStride),
+              mSignalPowers.begin() + static_cast<ptrdiff_t>((i + 1) * mPowerStride),
+              powers.begin() + static_cast<ptrdiff_t>(i * stride));
+  }
+  mSignalPowers.swap(powers);
+  mPowerStride = stride;
 }
 
 void Medium::UnregisterNode(uint32_t aNode) {
@@ -339,10 +360,16 @@ double Medium::SignalPowerAtMwSlow(const Signal& aSignal, const NodeSlot& aSlot,
 void Medium::AddSignalPowers(const Signal& aSignal) {
   // The new signal is the last in mSignals, so adding its power to each sum
   // gives the same result, bit for bit, as RefreshPowers' sum in list order.
+  mSignalPowers.resize(mSignals.size() * mPowerStride);
+  double* row = PowerRow(mSignals.size() - 1);
   for (uint32_t node = 0; node < mNodes.size(); ++node) {
     NodeSlot& slot = mNodes[node];
-    if (!slot.used || slot.radio == nullptr) continue;
+    if (!slot.used || slot.radio == nullptr) {
+      row[node] = 0.0;
+      continue;
+    }
     const double power = SignalPowerAtMw(aSignal, slot, node);
+    row[node] = power;
     slot.addedMw = power;
     slot.othersMw = slot.totalMw;
     slot.totalMw += power;
@@ -352,15 +379,26 @@ void Medium::AddSignalPowers(const Signal& aSignal) {
 }
 
 void Medium::RefreshPowers() {
+  for (size_t i = 0; i < mSignals.size(); ++i) {
+    double* row = PowerRow(i);
+    for (uint32_t node = 0; node < mNodes.size(); ++node) {
+      const NodeSlot& slot = mNodes[node];
+      row[node] = slot.used && slot.radio != nullptr ? SignalPowerAtMw(mSignals[i], slot, node) : 0.0;
+    }
+  }
+  SumStoredPowers();
+}
+
+void Medium::SumStoredPowers() {
   for (uint32_t node = 0; node < mNodes.size(); ++node) {
     NodeSlot& slot = mNodes[node];
     if (!slot.used || slot.radio == nullptr) continue;
     double total = 0.0;
     double interference = 0.0;
-    for (const Signal& signal : mSignals) {
-      const double power = SignalPowerAtMw(signal, slot, node);
+    for (size_t i = 0; i < mSignals.size(); ++i) {
+      const double power = mSignalPowers[i * mPowerStride + node];
       total += power;
-      if (!(slot.rx.active && signal.id == slot.rx.signalId)) interference += power;
+      if (!(slot.rx.active && mSignals[i].id == slot.rx.signalId)) interference += power;
     }
     slot.totalMw = total;
     slot.rx.interferenceMw = interference;
@@ -384,6 +422,12 @@ void Medium::CloseChunk(NodeSlot& aSlot, TimeUs aNow) {
   }
   Reception& rx = aSlot.rx;
   if (!rx.active || aNow <= rx.chunkStart) return;
+  // After its first bit error a reception draws nothing more (ApplyBitErrors);
+  // only a trace's lowest SINR still follows the chunks.
+  if (rx.bitErrors > 0 && !TracesRx()) {
+    rx.chunkStart = aNow;
+    return;
+  }
   const double sinr = rx.signalMw / (noiseMw + rx.interferenceMw);
   // Most chunks are clean: no new minimum and a BER of exactly 0
   // (OqpskBitErrorRate), so ApplyBitErrors would change nothing.
@@ -420,9 +464,7 @@ void Medium::ApplyBitErrors(Reception& aRx, TimeUs aFrom, TimeUs aTo, double aSi
   const double position = static_cast<double>(first) + std::floor(logUniform / logKeep);
   if (position >= static_cast<double>(last)) return;
   const int32_t bit = static_cast<int32_t>(position);
-  // Octets go on air LSB first (802.15.4-2006 6.3).
-  aRx.psdu[bit / 8] ^= static_cast<uint8_t>(1u << (bit % 8));
-  ++aRx.bitErrors;
+  aRx.flippedBits[aRx.bitErrors++] = bit;
 }
 
 void Medium::FillTrace(const Signal& aSignal, TxTrace& aTrace) const {
@@ -530,25 +572,26 @@ void Medium::TryLock(uint32_t aNode, const Signal& aSignal) {
   // heard at all (802.15.4-2006 6.9: one frame at a time, half duplex). The
   // dB values are only needed from the SHR test on (and for a trace).
   RxOutcome outcome;
+  double rxPowerDbm = 0.0;
+  double sinrDb = 0.0;
   if (radio.IsTransmitting()) {
     outcome = RxOutcome::kHalfDuplex;
   } else if (!radio.IsListening()) {
     outcome = RxOutcome::kReceiverOff;
   } else if (slot.rx.active) {
     outcome = RxOutcome::kReceiverBusy;  // capture: the first frame keeps the receiver
-  } else if (mMemo->mwToDbm(signalMw) < radio.Config().sensitivityDbm) {
+  } else if ((rxPowerDbm = mMemo->mwToDbm(signalMw)) < radio.Config().sensitivityDbm) {
     outcome = RxOutcome::kBelowSensitivity;
-  } else if (mMemo->ratioToDb(sinr) < radio.Config().minShrSinrDb) {
+  } else if ((sinrDb = mMemo->ratioToDb(sinr)) < radio.Config().minShrSinrDb) {
     outcome = RxOutcome::kShrNotDetected;
   } else {
-    const double sinrDb = mMemo->ratioToDb(sinr);
     Reception& rx = slot.rx;
     rx.active = true;
     rx.signalId = aSignal.id;
     rx.txNode = aSignal.node;
     rx.signalMw = signalMw;
     rx.interferenceMw = interferenceMw;
-    rx.rxPowerDbm = mMemo->mwToDbm(signalMw);
+    rx.rxPowerDbm = rxPowerDbm;
     rx.shrSinrDb = sinrDb;
     rx.minSinr = sinr;
     rx.chunkStart = aSignal.start;
@@ -562,7 +605,6 @@ void Medium::TryLock(uint32_t aNode, const Signal& aSignal) {
     rx.lqi = LqiFromSinrDb(sinrDb);
     rx.channel = aSignal.channel;
     rx.length = aSignal.length;
-    std::memcpy(rx.psdu, aSignal.psdu, aSignal.length);
     return;  // the outcome is traced when the frame ends
   }
   // Not locked: counted, and traced now (only what the decision saw).
@@ -611,7 +653,10 @@ void Medium::EndSignal(uint32_t aSignalId) {
   const TimeUs now = mScheduler.Now();
   CloseChunks(now);
   const Signal signal = *found;  // copy: the slot in mSignals is reused below
-  mSignals.erase(mSignals.begin() + (found - mSignals.data()));
+  const size_t index = static_cast<size_t>(found - mSignals.data());
+  mSignals.erase(mSignals.begin() + static_cast<ptrdiff_t>(index));
+  mSignalPowers.erase(mSignalPowers.begin() + static_cast<ptrdiff_t>(index * mPowerStride),
+                      mSignalPowers.begin() + static_cast<ptrdiff_t>((index + 1) * mPowerStride));
   const bool truncated = now < signal.end;
 
   std::vector<uint32_t> deliveries;
@@ -620,15 +665,14 @@ void Medium::EndSignal(uint32_t aSignalId) {
   for (uint32_t node = 0; node < mNodes.size(); ++node) {
     Reception& rx = mNodes[node].rx;
     if (!mNodes[node].used || !rx.active || rx.signalId != aSignalId) continue;
+    rx.active = false;  // marked first so callbacks see a consistent medium
     if (truncated) {
-      rx.active = false;
       EmitEndOfReception(rx, node, RxOutcome::kTruncated, now);
     } else {
-      rx.active = false;  // marked first so callbacks see a consistent medium
       deliveries.push_back(node);
     }
   }
-  RefreshPowers();
+  SumStoredPowers();
 
   TxTrace txTrace;
   FillTrace(signal, txTrace);
@@ -640,14 +684,19 @@ void Medium::EndSignal(uint32_t aSignalId) {
     Reception& rx = mNodes[node].rx;
     const double frameErrorRate = FrameErrorRate(rx.txNode, node);
     if (frameErrorRate > 0.0 && rx.length > 0 && mFerRng.Bernoulli(frameErrorRate)) {
-      const uint32_t bit = mFerRng.Uniform(static_cast<uint32_t>(rx.length) * 8u);
-      rx.psdu[bit / 8] = static_cast<uint8_t>(rx.psdu[bit / 8] ^ (1u << (bit % 8)));
-      ++rx.bitErrors;
+      rx.flippedBits[rx.bitErrors++] = static_cast<int32_t>(mFerRng.Uniform(static_cast<uint32_t>(rx.length) * 8u));
       ++mCounters.injectedFrameErrors;
     }
     EmitEndOfReception(rx, node, RxOutcome::kDelivered, now);
 
-    std::memcpy(psdu, rx.psdu, rx.length);  // callbacks may register nodes (vector growth)
+    // A copy per delivery: callbacks may register nodes (vector growth),
+    // and a receiver's bit errors are its own.
+    std::memcpy(psdu, signal.psdu, rx.length);
+    for (uint16_t i = 0; i < rx.bitErrors; ++i) {
+      // Octets go on air LSB first (802.15.4-2006 6.3).
+      const int32_t bit = rx.flippedBits[i];
+      psdu[bit / 8] = static_cast<uint8_t>(psdu[bit / 8] ^ (1u << (bit % 8)));
+    }
     RxFrame frame;
     frame.psdu = psdu;
     frame.length = rx.length;
@@ -705,6 +754,8 @@ void Medium::ReadEnergyMeasurement(uint32_t aNode, double& aMeanMw, double& aPea
   aMeanMw = span > 0 ? integral / static_cast<double>(span) : slot.totalMw + noiseMw;
   aPeakMw = slot.peakMw;
 }
+
+double Medium::ToDbm(double aMw) { return mMemo->mwToDbm(aMw); }
 
 void Medium::EndEnergyMeasurement(uint32_t aNode) {
   if (aNode < mNodes.size()) mNodes[aNode].measuring = false;

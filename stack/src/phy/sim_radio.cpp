@@ -96,8 +96,6 @@ Error SimRadio::Sleep() {
 }
 
 bool SimRadio::IsReceiving() const { return mRxOn && mOp != Op::kTx; }
-bool SimRadio::IsListening() const { return mRxOn && mOp != Op::kTx; }
-
 Error SimRadio::Transmit(const uint8_t* aPsdu, uint8_t aLength) {
   if (aPsdu == nullptr || aLength == 0 || aLength > kMaxPsduLength) return Error::kInvalidArgs;
   if (mOp != Op::kNone) return Error::kBusy;
@@ -161,7 +159,7 @@ void SimRadio::HandleMeasureTimer() {
   mOp = Op::kNone;
   if (finished == Op::kCca) {
     // CCA mode 1: busy when the energy over the 8 symbols reaches the threshold.
-    const bool clear = MwToDbm(meanMw) < mCcaThresholdDbm;
+    const bool clear = mMedium.ToDbm(meanMw) < mCcaThresholdDbm;
     ++(clear ? mCounters.ccaClear : mCounters.ccaBusy);
     if (mObserver != nullptr) mObserver->HandleCcaDone(clear);
   } else if (finished == Op::kEd) {

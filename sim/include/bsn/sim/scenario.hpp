@@ -79,6 +79,10 @@ struct StarConfig {
   int txPowerDbm = 0;
   bool rxOffWhenIdle = false;
   double crystalPpm = 0.0;  // per-node clock error bound: period scaled by 1 + U(-ppm, ppm) 1e-6
+  // s after the duration, with no new samples, for frames in flight and in
+  // the MAC queues to finish (their delivery counts). The worst case of one
+  // frame with the default PIB is well under 0.5 s.
+  double drain = 0.5;
   // MAC security level of every frame (plain_mac_security.hpp names):
   // secure by default, "none" sends in clear.
   std::string security = "enc-mic-32";

@@ -26,9 +26,9 @@ constexpr double kOqpskErrorFreeSinr = 75.0;
 // error-free before it evaluates the sum.
 constexpr double kOqpskBerBoundMinSinr = 1.0;
 inline double OqpskBitErrorRateBound(double aSinrLinear);
-// Up to here (17.8 dB) the computed BER is surely > 0 (its first term is
+// Up to here (18.5 dB) the computed BER is surely > 0 (its first term is
 // normal, the others far smaller); from kOqpskErrorFreeSinr on it is 0.
-constexpr double kOqpskBerPositiveMaxSinr = 60.0;
+constexpr double kOqpskBerPositiveMaxSinr = 70.0;
 
 // Same, with the SINR in dB.
 double OqpskBitErrorRateDb(double aSinrDb);

@@ -181,6 +181,9 @@ class Medium {
   void BeginEnergyMeasurement(uint32_t aNode);
   void ReadEnergyMeasurement(uint32_t aNode, double& aMeanMw, double& aPeakMw);
   void EndEnergyMeasurement(uint32_t aNode);
+  // MwToDbm through the Medium's memo (the same result): a CCA's mean
+  // energy is one of a few sums while one frame is on the air.
+  double ToDbm(double aMw);
 
  private:
   struct Signal;
@@ -193,8 +196,14 @@ class Medium {
   // set changes: bit errors for the chunk just ended, energy integral.
   void CloseChunks(TimeUs aNow);
   void CloseChunk(NodeSlot& aSlot, TimeUs aNow);
+  // Recomputes every signal's power at every radio (a position, channel or
+  // path loss changed), and the sums.
   void RefreshPowers();
+  // The sums again from the stored powers (a signal left the air).
+  void SumStoredPowers();
   void AddSignalPowers(const Signal& aSignal);
+  double* PowerRow(size_t aSignalIndex) { return &mSignalPowers[aSignalIndex * mPowerStride]; }
+  void EnsurePowerStride();
   double SignalPowerAtMw(const Signal& aSignal, const NodeSlot& aSlot, uint32_t aNode) const;
   double SignalPowerAtMwSlow(const Signal& aSignal, const NodeSlot& aSlot, uint32_t aNode) const;
   double LossDbCached(uint32_t aTx, uint32_t aRx, uint8_t aChannel) const;
@@ -220,6 +229,11 @@ class Medium {
   Rng mErrorRng;
   std::vector<NodeSlot> mNodes;
   std::vector<Signal> mSignals;  // On the air now.
+  // Row i: mSignals[i]'s power (mW) at each node (0 where it does not
+  // count), stored when it starts so that a signal's end re-sums them
+  // instead of recomputing every link; mPowerStride >= mNodes.size().
+  std::vector<double> mSignalPowers;
+  size_t mPowerStride = 0;
   std::vector<MediumObserver*> mObservers;
   std::vector<MediumObserver*> mRxObservers;  // those of mObservers that want RxTraces
   struct Override {

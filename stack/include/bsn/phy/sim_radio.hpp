@@ -78,7 +78,7 @@ class SimRadio final : public Radio {
   const SimRadioConfig& Config() const { return mConfig; }
   const SimRadioCounters& Counters() const { return mCounters; }
   // True while the radio can lock onto a new frame (receiver on, not transmitting).
-  bool IsListening() const;
+  bool IsListening() const { return mRxOn && mOp != Op::kTx; }
   bool IsTransmitting() const { return mOp == Op::kTx; }
   Medium& GetMedium() const { return mMedium; }
 

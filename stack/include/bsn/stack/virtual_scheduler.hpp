@@ -46,6 +46,7 @@ class VirtualScheduler final : public Scheduler {
   void SiftUp(size_t aIndex);
   void SiftDown(size_t aIndex);
   void Place(size_t aIndex, Timer* aTimer);
+  Timer* PopFront();
 
   std::vector<Timer*> mHeap;
   TimeUs mNow = 0;

@@ -109,11 +109,13 @@ class GtsDevice {
   // received frame (an ACK for the frame in flight ends its wait).
   void HandleBeacon(const TrackedBeacon& aBeacon, const SuperframeSync& aSync);
   void HandleTxDone(Error aStatus, TimeUs aSfdTime);
-  // true: the frame was the ACK this transmitter waited for.
-  bool HandleRxFrame(const phy::RxFrame& aFrame);
+  // true: the frame was the ACK this transmitter waited for. Inline: the
+  // Mac asks for every frame it hears, and mostly no ACK is awaited.
+  bool HandleRxFrame(const phy::RxFrame& aFrame) { return mAwaitingAck && HandleAwaitedAck(aFrame); }
   const GtsDeviceCounters& Counters() const { return mCounters; }
 
  private:
+  bool HandleAwaitedAck(const phy::RxFrame& aFrame);
   void HandleTimer();
   void HandleReceiveTimer();
   void ApplyDescriptor(const GtsDescriptor& aDescriptor, bool& aAnswered);
