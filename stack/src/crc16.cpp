@@ -1,8 +1,9 @@
 // CRC-16 routines. On the ARM target the FCS uses a 16-entry (nibble)
 // table: 32 bytes of flash instead of a byte table's 512 on the MC13224, and
-// a quarter of the bitwise loop's steps. Hosts (the simulator, where every
-// receiver checks the FCS of every frame it hears) use the byte table: half
-// the nibble loop's steps again. Both give the same CRC.
+// a quarter of the bitwise loop's steps. Hosts (the simulator, which checks
+// the FCS of every frame on the air) slice by 4: four byte tables (2 KB)
+// take four octets a step, a third of the byte loop's instructions. All
+// give the same CRC.
 #include "bsn/stack/crc16.hpp"
 
 #include <array>
@@ -46,14 +47,35 @@ uint16_t Crc16Itu(const uint8_t* aData, size_t aLength, uint16_t aCrc) {
 
 #else
 
-constexpr std::array<uint16_t, 256> kByte = MakeTable<8>();
+// kSlices[k][x]: the register after octet x and then k zero octets, from
+// zero. The CRC is linear, so four octets fold into four lookups: the
+// register's two octets meet the first two data octets, and the last two
+// go in alone.
+using ByteTable = std::array<uint16_t, 256>;
+constexpr std::array<ByteTable, 4> MakeSlices() {
+  std::array<ByteTable, 4> slices{};
+  slices[0] = MakeTable<8>();
+  for (size_t k = 1; k < slices.size(); ++k) {
+    for (size_t x = 0; x < 256; ++x) {
+      const uint16_t previous = slices[k - 1][x];
+      slices[k][x] = static_cast<uint16_t>((previous >> 8) ^ slices[0][previous & 0xFFu]);
+    }
+  }
+  return slices;
+}
+constexpr std::array<ByteTable, 4> kSlices = MakeSlices();
 
 }  // namespace
 
 uint16_t Crc16Itu(const uint8_t* aData, size_t aLength, uint16_t aCrc) {
   uint16_t crc = aCrc;
-  for (size_t i = 0; i < aLength; ++i) {
-    crc = static_cast<uint16_t>((crc >> 8) ^ kByte[(crc ^ aData[i]) & 0xFFu]);
+  size_t i = 0;
+  for (; i + 4 <= aLength; i += 4) {
+    crc = static_cast<uint16_t>(kSlices[3][(crc ^ aData[i]) & 0xFFu] ^ kSlices[2][((crc >> 8) ^ aData[i + 1]) & 0xFFu] ^
+                                kSlices[1][aData[i + 2]] ^ kSlices[0][aData[i + 3]]);
+  }
+  for (; i < aLength; ++i) {
+    crc = static_cast<uint16_t>((crc >> 8) ^ kSlices[0][(crc ^ aData[i]) & 0xFFu]);
   }
   return crc;
 }

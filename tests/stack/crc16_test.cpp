@@ -31,5 +31,31 @@ TEST(Crc16, IncrementalEqualsWhole) {
   EXPECT_EQ(Crc16Itu(kCheckInput + 4, 5, part), 0x2189);
 }
 
+// The sliced (host) and nibble (ARM) loops against the definition, one bit
+// at a time (reflected 0x1021), for every length a PSDU can have and every
+// split of the head into aligned and unaligned octets.
+uint16_t BitwiseKermit(const uint8_t* aData, size_t aLength, uint16_t aCrc) {
+  for (size_t i = 0; i < aLength; ++i) {
+    aCrc ^= aData[i];
+    for (int bit = 0; bit < 8; ++bit) aCrc = (aCrc & 1u) ? static_cast<uint16_t>((aCrc >> 1) ^ 0x8408u) : aCrc >> 1;
+  }
+  return aCrc;
+}
+
+TEST(Crc16, EveryLengthMatchesTheBitwiseDefinition) {
+  uint8_t data[131];
+  uint32_t state = 0x12345678u;
+  for (uint8_t& octet : data) {
+    state = state * 1664525u + 1013904223u;
+    octet = static_cast<uint8_t>(state >> 24);
+  }
+  for (size_t offset = 0; offset < 4; ++offset) {
+    for (size_t length = 0; offset + length <= sizeof(data); ++length) {
+      ASSERT_EQ(Crc16Itu(data + offset, length), BitwiseKermit(data + offset, length, 0)) << offset << "+" << length;
+      ASSERT_EQ(Crc16Itu(data + offset, length, 0xbeef), BitwiseKermit(data + offset, length, 0xbeef));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace bsn

@@ -4,11 +4,17 @@
 // powers, SINRs and RSSI sums recur: a hit costs a multiply and a compare
 // where std::pow / std::log10 cost a hundred instructions or more. Results
 // are the function's own, so a run is bit-identical with or without it.
+//
+// The slots come zero-filled from calloc, which is an empty memo (valid
+// false): the big BER tables are 100 KB each, and writing them at start-up
+// page-faulted every page of them before the first frame (half a
+// millisecond of a short run); untouched, the pages are never mapped.
 #pragma once
 
-#include <array>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
+#include <new>
 
 namespace bsn::phy {
 
@@ -17,9 +23,12 @@ class DbMemo {
   static_assert((kSlots & (kSlots - 1)) == 0, "kSlots must be a power of two");
 
  public:
-  DbMemo() {
-    for (Slot& slot : mSlots) slot.valid = false;
+  DbMemo() : mSlots(static_cast<Slot*>(std::calloc(kSlots, sizeof(Slot)))) {
+    if (mSlots == nullptr) throw std::bad_alloc();  // host only (the simulator)
   }
+  ~DbMemo() { std::free(mSlots); }
+  DbMemo(const DbMemo&) = delete;
+  DbMemo& operator=(const DbMemo&) = delete;
 
   double operator()(double aValue) {
     uint64_t bits;
@@ -37,12 +46,13 @@ class DbMemo {
   static constexpr unsigned Log2(size_t aValue) { return aValue <= 1 ? 0 : 1 + Log2(aValue / 2); }
   static constexpr unsigned kShift = Log2(kSlots);
 
+  // Trivial, so zero-filled storage holds valid Slots (all empty).
   struct Slot {
     uint64_t key;
     double result;
     bool valid;
   };
-  std::array<Slot, kSlots> mSlots;
+  Slot* mSlots;
 };
 
 }  // namespace bsn::phy
