@@ -66,7 +66,6 @@ class Timer {
   }
   uint64_t Sequence() const { return mSequence; }
   void SetSequence(uint64_t aSequence) { mSequence = aSequence; }
-  size_t& HeapIndex() { return mHeapIndex; }
 
  private:
   Scheduler& mScheduler;
@@ -74,7 +73,6 @@ class Timer {
   void* mContext;
   TimeUs mFireTime = 0;
   uint64_t mSequence = 0;
-  size_t mHeapIndex = 0;
   bool mRunning = false;
 };
 

@@ -32,9 +32,9 @@ class VirtualScheduler final : public Scheduler {
   // Runs until no event is pending or aLimit events ran; returns the count.
   uint64_t RunAll(uint64_t aLimit = UINT64_MAX);
 
-  bool Empty() const { return mHeap.empty(); }
-  size_t Pending() const { return mHeap.size(); }
-  TimeUs NextEventTime() const { return mHeap.empty() ? kTimeNever : mHeap.front()->FireTime(); }
+  bool Empty() const { return mQueue.empty(); }
+  size_t Pending() const { return mQueue.size(); }
+  TimeUs NextEventTime() const { return mQueue.empty() ? kTimeNever : mQueue.back().time; }
   uint64_t EventsRun() const { return mEventsRun; }
 
  protected:
@@ -42,13 +42,17 @@ class VirtualScheduler final : public Scheduler {
   void Remove(Timer& aTimer) override;
 
  private:
-  static bool Before(Timer* aA, Timer* aB);
-  void SiftUp(size_t aIndex);
-  void SiftDown(size_t aIndex);
-  void Place(size_t aIndex, Timer* aTimer);
-  Timer* PopFront();
+  // A pending timer and a copy of its fire time (virtual_scheduler.cpp);
+  // the start sequence, which breaks ties, is read from the timer.
+  struct Entry {
+    TimeUs time;
+    Timer* timer;
+  };
+  static bool Later(const Entry& aA, const Entry& aB) {
+    return aA.time != aB.time ? aA.time > aB.time : aA.timer->Sequence() > aB.timer->Sequence();
+  }
 
-  std::vector<Timer*> mHeap;
+  std::vector<Entry> mQueue;  // latest first: the next to fire is at the back
   TimeUs mNow = 0;
   uint64_t mSeed;
   uint64_t mNextSequence = 0;
