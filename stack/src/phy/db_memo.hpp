@@ -1,5 +1,5 @@
-// A direct-mapped memo of one function of a double, keyed on the exact bits
-// of its argument. The Medium converts between dB and mW for every receiver
+// A direct-mapped memo of one function of a double (its result a double or a
+// small struct of them), keyed on the exact bits of its argument. The Medium converts between dB and mW for every receiver
 // of every frame, and in a network with fixed positions the same few link
 // powers, SINRs and RSSI sums recur: a hit costs a multiply and a compare
 // where std::pow / std::log10 cost a hundred instructions or more. Results
@@ -18,8 +18,9 @@
 
 namespace bsn::phy {
 
-template <double (*Function)(double), size_t kSlots = 512>
+template <auto Function, size_t kSlots = 512>
 class DbMemo {
+  using Result = decltype(Function(0.0));
   static_assert((kSlots & (kSlots - 1)) == 0, "kSlots must be a power of two");
 
  public:
@@ -30,7 +31,7 @@ class DbMemo {
   DbMemo(const DbMemo&) = delete;
   DbMemo& operator=(const DbMemo&) = delete;
 
-  double operator()(double aValue) {
+  Result operator()(double aValue) {
     uint64_t bits;
     std::memcpy(&bits, &aValue, sizeof(bits));
     // Fibonacci hashing: the top bits of the product spread nearby doubles.
@@ -49,7 +50,7 @@ class DbMemo {
   // Trivial, so zero-filled storage holds valid Slots (all empty).
   struct Slot {
     uint64_t key;
-    double result;
+    Result result;
     bool valid;
   };
   Slot* mSlots;

@@ -101,8 +101,16 @@ struct Medium::NodeSlot {
 };
 
 namespace {
-// log(1 - ber): the log-probability that one bit is received correctly.
-double LogKeep(double aBer) { return std::log1p(-aBer); }
+// A chunk's BER and log(1 - BER), the log-probability that one bit is
+// received correctly (what the geometric draw of the first error needs).
+struct BerTerms {
+  double ber;
+  double logKeep;  // 0 where ber is 0 (then nothing is drawn)
+};
+BerTerms ComputeBerTerms(double aSinr) {
+  const double ber = OqpskBitErrorRate(aSinr);
+  return BerTerms{ber, ber > 0.0 ? std::log1p(-ber) : 0.0};
+}
 }  // namespace
 
 // Conversions on the receive path, memoised (db_memo.hpp). The BER memo
@@ -112,8 +120,7 @@ struct Medium::Memo {
   DbMemo<DbmToMw> dbmToMw;
   DbMemo<MwToDbm> mwToDbm;
   DbMemo<RatioToDb> ratioToDb;
-  DbMemo<OqpskBitErrorRate, 4096> ber;
-  DbMemo<LogKeep, 4096> logKeep;
+  DbMemo<ComputeBerTerms, 2048> ber;
 };
 
 struct Medium::LossEntry {
@@ -457,10 +464,10 @@ void Medium::ApplyBitErrors(Reception& aRx, TimeUs aFrom, TimeUs aTo, double aSi
     const double gapBound = static_cast<double>(last - first) * (bound / (1.0 - bound)) * (1.0 + 1e-9);
     if (-logUniform >= gapBound) return;
   } else {
-    if (!(mMemo->ber(aSinr) > 0.0)) return;
+    if (!(mMemo->ber(aSinr).ber > 0.0)) return;
     logUniform = std::log(1.0 - mErrorRng.NextDouble());
   }
-  const double logKeep = mMemo->logKeep(mMemo->ber(aSinr));
+  const double logKeep = mMemo->ber(aSinr).logKeep;
   const double position = static_cast<double>(first) + std::floor(logUniform / logKeep);
   if (position >= static_cast<double>(last)) return;
   const int32_t bit = static_cast<int32_t>(position);
