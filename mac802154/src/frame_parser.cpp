@@ -138,9 +138,8 @@ FrameFault ParseBody(ByteView aBody, Frame& aFrame) {
   return fault;
 }
 
-}  // namespace
-
-Error ParseFrame(ByteView aPsdu, Frame& aFrame) {
+// aFcsChecked: the radio's hardware check passed; the CRC is not redone.
+Error ParsePsdu(ByteView aPsdu, bool aFcsChecked, Frame& aFrame) {
   aFrame = Frame{};
   FrameFault fault = FrameFault::kNone;
   if (aPsdu.size > kMaxPsduLength) {
@@ -151,7 +150,7 @@ Error ParseFrame(ByteView aPsdu, Frame& aFrame) {
     const size_t bodyLength = aPsdu.size - kFcsLength;
     // The FCS is sent least significant octet first (7.2.1.9).
     aFrame.fcs = static_cast<uint16_t>(aPsdu[bodyLength] | (aPsdu[bodyLength + 1] << 8));
-    aFrame.fcsOk = Crc16Itu(aPsdu.data, bodyLength) == aFrame.fcs;
+    aFrame.fcsOk = aFcsChecked || Crc16Itu(aPsdu.data, bodyLength) == aFrame.fcs;
     fault = ParseBody(aPsdu.Subview(0, bodyLength), aFrame);
     // A corrupt frame is reported as such even when the corruption also
     // broke its structure: the structural fault is then a symptom.
@@ -160,5 +159,11 @@ Error ParseFrame(ByteView aPsdu, Frame& aFrame) {
   aFrame.fault = fault;
   return FrameFaultToError(fault);
 }
+
+}  // namespace
+
+Error ParseFrame(ByteView aPsdu, Frame& aFrame) { return ParsePsdu(aPsdu, false, aFrame); }
+
+Error ParseFrameWithCheckedFcs(ByteView aPsdu, Frame& aFrame) { return ParsePsdu(aPsdu, true, aFrame); }
 
 }  // namespace bsn::mac

@@ -153,7 +153,9 @@ void Mac::HandleRxDone(const phy::RxFrame& aRx) {
     return;
   }
   Frame frame;
-  const Error error = ParseFrame(ByteView(aRx.psdu, aRx.length), frame);
+  const ByteView psdu(aRx.psdu, aRx.length);
+  const Error error =
+      aRx.fcs == phy::RxFcs::kValid ? ParseFrameWithCheckedFcs(psdu, frame) : ParseFrame(psdu, frame);
   if (error == Error::kBadFcs) {
     ++mCounters.rxFcsErrors;
     return;

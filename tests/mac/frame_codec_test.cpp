@@ -186,6 +186,28 @@ TEST(FrameCodec, BadFcsIsReportedAfterDecoding) {
   EXPECT_EQ(frame.src, MacAddress::Short(0x1234));
 }
 
+// The MAC's path for a frame the radio's hardware CRC passed: the same
+// decode for every example, and the CRC really is left to the radio (a
+// corrupt FCS it did not see is taken as it says).
+TEST(FrameCodec, CheckedFcsParseDecodesTheSameWithoutTheCrc) {
+  for (const Example& example : AllExamples()) {
+    SCOPED_TRACE(example.name);
+    const std::vector<uint8_t> bytes = Write(example.frame);
+    Frame full;
+    Frame checked;
+    ASSERT_EQ(Parse(bytes, full), Error::kNone);
+    ASSERT_EQ(ParseFrameWithCheckedFcs(ByteView(bytes.data(), bytes.size()), checked), Error::kNone);
+    EXPECT_TRUE(FramesEqual(full, checked));
+    EXPECT_EQ(checked.fcs, full.fcs);
+    EXPECT_EQ(Write(checked), bytes);
+  }
+  std::vector<uint8_t> bytes = WithFcs(Hex("41 88 42 cd ab 00 00 34 12 68 69"));
+  bytes.back() ^= 0x01;
+  Frame frame;
+  EXPECT_EQ(ParseFrameWithCheckedFcs(ByteView(bytes.data(), bytes.size()), frame), Error::kNone);
+  EXPECT_TRUE(frame.fcsOk);
+}
+
 TEST(FrameCodec, TooShortAndTooLong) {
   Frame frame;
   EXPECT_EQ(Parse(Hex("41 88 01"), frame), Error::kTruncated);

@@ -122,6 +122,9 @@ PanIdPresence LookupPanIdPresence(FrameVersion aVersion, AddressMode aDst, Addre
 // fault and aFrame.fault the reason; the Error is FrameFaultToError(fault)
 // (a bad FCS is reported after decoding the fields, as kBadFcs).
 [[nodiscard]] Error ParseFrame(ByteView aPsdu, Frame& aFrame);
+// The same for a PSDU whose FCS the radio's hardware check already passed
+// (phy::RxFcs::kValid): the CRC is not computed a second time.
+[[nodiscard]] Error ParseFrameWithCheckedFcs(ByteView aPsdu, Frame& aFrame);
 
 // MHR length (auxiliary security header included) for aFrame's fields.
 uint8_t CalculateHeaderLength(const Frame& aFrame);
