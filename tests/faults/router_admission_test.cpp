@@ -215,7 +215,9 @@ TEST(RouterAdmissionTest, JoiningChildsUnsecuredDataIsNeverRelayed) {
   EXPECT_GE(refused, static_cast<uint32_t>(sent) * 7 / 10);
   EXPECT_FALSE(joiner.Security().HasNetworkKey());
   for (const coordinator::NodeRecord& record : network.Coordinator()->App().Nodes()) {
-    if (record.inUse && record.ieeeAddress == config.ieeeAddress) EXPECT_EQ(record.framesReceived, 0u);
+    if (record.inUse && record.ieeeAddress == config.ieeeAddress) {
+      EXPECT_EQ(record.framesReceived, 0u);
+    }
     EXPECT_FALSE(record.inUse && record.shortAddress == joiner.ShortAddress() && record.framesReceived > 0);
   }
   EXPECT_EQ(network.UnattributedSamples(), 0u);
@@ -334,7 +336,9 @@ TEST(RouterAdmissionTest, UpdateDeviceFromAnEndDeviceIsRefused) {
   EXPECT_EQ(tc.updatesReceived, receivedBefore);
   EXPECT_GE(refused, static_cast<uint32_t>(sent) * 7 / 10);  // sent without CCA: some collide
   for (const coordinator::NodeRecord& record : network.Coordinator()->App().Nodes()) {
-    if (record.inUse && record.ieeeAddress == network.NodeIeee(victim)) EXPECT_EQ(record.shortAddress, victimShort);
+    if (record.inUse && record.ieeeAddress == network.NodeIeee(victim)) {
+      EXPECT_EQ(record.shortAddress, victimShort);
+    }
   }
   const uint64_t before = network.ReceivedCount(victim);
   network.RunFor(1000000);

@@ -74,7 +74,9 @@ void ExpectAllDelivered(SecureNetwork& aNet, double aPercent, const char* aWhat)
                 aNet.mNodes[i]->App().GetCounters().sendFailures);
   }
   for (size_t i = 0; i < aNet.mNodes.size(); ++i) {
-    if (aPercent > 0.0) EXPECT_TRUE(aNet.mNodes[i]->IsJoined()) << "node " << i;
+    if (aPercent > 0.0) {
+      EXPECT_TRUE(aNet.mNodes[i]->IsJoined()) << "node " << i;
+    }
     EXPECT_GE(aNet.DeliveryPercent(view, i), aPercent) << "node " << i;
   }
 }
@@ -108,16 +110,6 @@ TEST(SecureNetworkTest, CommissionedNodesJoinStreamAndTheKeyIsNeverOnAirInClear)
 }
 
 using tshark::HexColons;
-
-std::string Hex(const uint8_t* aBytes, size_t aLength) {
-  std::string out;
-  char octet[3];
-  for (size_t i = 0; i < aLength; ++i) {
-    std::snprintf(octet, sizeof(octet), "%02x", aBytes[i]);
-    out += octet;
-  }
-  return out;
-}
 
 std::string RunTshark(const std::string& aPcap, const std::string& aOptions) { return tshark::Run(aPcap, aOptions); }
 using tshark::WritePcap;
