@@ -95,7 +95,8 @@ Error SimRadio::Sleep() {
   return Error::kNone;
 }
 
-bool SimRadio::IsReceiving() const { return mRxOn && mOp != Op::kTx; }
+bool SimRadio::IsReceiving() const { return IsListening(); }
+
 Error SimRadio::Transmit(const uint8_t* aPsdu, uint8_t aLength) {
   if (aPsdu == nullptr || aLength == 0 || aLength > kMaxPsduLength) return Error::kInvalidArgs;
   if (mOp != Op::kNone) return Error::kBusy;
