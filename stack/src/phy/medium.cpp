@@ -167,7 +167,6 @@ Medium::Medium(Scheduler& aScheduler, uint64_t aSeed, const MediumConfig& aConfi
       mFerRng(aSeed, kFrameErrorStream) {
   mNodes.reserve(64);
   mSignals.reserve(16);
-  mPowerStride = 64;
   mSignalPowers.reserve(16 * mPowerStride);
   mDeliverList.reserve(64);
 }
@@ -454,6 +453,7 @@ void Medium::ApplyBitErrors(Reception& aRx, TimeUs aFrom, TimeUs aTo, double aSi
   // Independent errors with probability ber: the gap to the first one is
   // geometric (exact, one logarithm per chunk), drawn whenever ber > 0.
   double logUniform;
+  double logKeep;
   if (aSinr >= kOqpskBerBoundMinSinr && aSinr <= kOqpskBerPositiveMaxSinr) {
     // ber > 0 here, so the draw is due; most such chunks are error-free,
     // which the bound shows without the 15-term sum: the first error is
@@ -463,11 +463,13 @@ void Medium::ApplyBitErrors(Reception& aRx, TimeUs aFrom, TimeUs aTo, double aSi
     const double bound = OqpskBitErrorRateBound(aSinr);
     const double gapBound = static_cast<double>(last - first) * (bound / (1.0 - bound)) * (1.0 + 1e-9);
     if (-logUniform >= gapBound) return;
+    logKeep = mMemo->ber(aSinr).logKeep;
   } else {
-    if (!(mMemo->ber(aSinr).ber > 0.0)) return;
+    const BerTerms terms = mMemo->ber(aSinr);
+    if (!(terms.ber > 0.0)) return;
     logUniform = std::log(1.0 - mErrorRng.NextDouble());
+    logKeep = terms.logKeep;
   }
-  const double logKeep = mMemo->ber(aSinr).logKeep;
   const double position = static_cast<double>(first) + std::floor(logUniform / logKeep);
   if (position >= static_cast<double>(last)) return;
   const int32_t bit = static_cast<int32_t>(position);

@@ -25,7 +25,7 @@ constexpr double kOqpskErrorFreeSinr = 75.0;
 // computed BER's rounding. The Medium uses it to see that a chunk is surely
 // error-free before it evaluates the sum.
 constexpr double kOqpskBerBoundMinSinr = 1.0;
-inline double OqpskBitErrorRateBound(double aSinrLinear);
+inline double OqpskBitErrorRateBound(double aSinrLinear) { return 8.0 * std::exp(-10.0 * aSinrLinear); }
 // Up to here (18.5 dB) the computed BER is surely > 0 (its first term is
 // normal, the others far smaller); from kOqpskErrorFreeSinr on it is 0.
 constexpr double kOqpskBerPositiveMaxSinr = 70.0;
@@ -49,7 +49,5 @@ double RatioToDb(double aRatio);
 // figure: -174 dBm/Hz + 10 log10(B) + NF. For B = 2 MHz and NF = 0 this is
 // -111.0 dBm.
 double ThermalNoiseDbm(double aBandwidthHz, double aNoiseFigureDb);
-
-inline double OqpskBitErrorRateBound(double aSinrLinear) { return 8.0 * std::exp(-10.0 * aSinrLinear); }
 
 }  // namespace bsn::phy

@@ -231,9 +231,10 @@ class Medium {
   std::vector<Signal> mSignals;  // On the air now.
   // Row i: mSignals[i]'s power (mW) at each node (0 where it does not
   // count), stored when it starts so that a signal's end re-sums them
-  // instead of recomputing every link; mPowerStride >= mNodes.size().
+  // instead of recomputing every link; mPowerStride >= mNodes.size()
+  // (EnsurePowerStride widens it).
   std::vector<double> mSignalPowers;
-  size_t mPowerStride = 0;
+  size_t mPowerStride = 64;
   std::vector<MediumObserver*> mObservers;
   std::vector<MediumObserver*> mRxObservers;  // those of mObservers that want RxTraces
   struct Override {
